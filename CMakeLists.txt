@@ -20,9 +20,11 @@ find_package(fmt REQUIRED)
 find_package(Protobuf REQUIRED)
 find_package(Threads REQUIRED)
 
+# GoogleTest is not only for the tests: the conformance suites are googletest tests compiled into
+# rlw::conformance, which the `rlw` tool runs.
+find_package(GTest REQUIRED)
 if(RLW_BUILD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
 endif()
 if(RLW_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -50,5 +50,7 @@ extern const Command kKinIkCommand;
 extern const Command kSeamPointsCommand;
 extern const Command kSensorMeasureCommand;
 extern const Command kDemoCommand;
+extern const Command kConformanceCommand;
+extern const Command kSimMotionCommand;
 
 }  // namespace rlw::cli

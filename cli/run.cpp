@@ -12,7 +12,8 @@ namespace rlw::cli {
 
 std::span<const Command* const> commands() {
   static const Command* const kAll[] = {&kKinFkCommand, &kKinIkCommand, &kSeamPointsCommand,
-                                        &kSensorMeasureCommand, &kDemoCommand};
+                                        &kSensorMeasureCommand, &kDemoCommand,
+                                        &kConformanceCommand, &kSimMotionCommand};
   return kAll;
 }
 

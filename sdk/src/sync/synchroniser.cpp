@@ -17,6 +17,7 @@ std::string_view toString(SyncDropReason reason) noexcept {
     case SyncDropReason::kSamplesGone: return "samples_gone";
     case SyncDropReason::kWaitedTooLong: return "waited_too_long";
     case SyncDropReason::kOffsheet: return "offsheet";
+    case SyncDropReason::kSkipped: return "skipped";
   }
   return "unknown";
 }
@@ -54,6 +55,10 @@ void Synchroniser::addJointSample(const JointSample& sample) noexcept { joints_.
 void Synchroniser::addTrigger(const TriggerEvent& event) noexcept { triggers_.record(event); }
 
 void Synchroniser::addResult(const SensorResult& result) noexcept {
+  if (result.skipped) {
+    drop(SyncDropReason::kSkipped);
+    return;
+  }
   if (pending_size_ == pending_.size()) {
     drop(SyncDropReason::kWaitedTooLong);
     pending_head_ = (pending_head_ + 1) % pending_.size();

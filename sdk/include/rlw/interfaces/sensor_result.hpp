@@ -22,6 +22,10 @@ struct SensorResult {
   /// trigger, it is all a host has.
   Nanoseconds t_received_ns = 0;
   SensorFeatures features;
+  /// True when the trigger arrived while the sensor was still busy with the previous image (it
+  /// takes at most one image per 1/200 s): no image was taken, the features are off-sheet. The
+  /// result is still sent, so that the host can tell a skipped trigger from a lost packet.
+  bool skipped = false;
   /// The laser-line profile in the sensor frame, (s_y, s_z) per point, when the sensor sends it;
   /// empty otherwise.
   std::vector<Eigen::Vector2d> profile_mm;

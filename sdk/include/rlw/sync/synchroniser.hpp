@@ -41,8 +41,9 @@ enum class SyncDropReason {
   kSamplesGone,      ///< t_S is older than the oldest joint sample kept
   kWaitedTooLong,    ///< the joint stream did not reach t_S while it waited (the queue was full)
   kOffsheet,         ///< the sensor saw no seam (Onsheet false)
+  kSkipped,          ///< the sensor was busy when its trigger came and took no image
 };
-inline constexpr std::size_t kSyncDropReasonCount = 6;
+inline constexpr std::size_t kSyncDropReasonCount = 7;
 std::string_view toString(SyncDropReason reason) noexcept;
 
 struct SynchroniserConfig {

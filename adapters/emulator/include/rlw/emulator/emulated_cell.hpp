@@ -1,0 +1,93 @@
+// rlw/emulator/emulated_cell.hpp — EmulatedCell: the deterministic emulated welding cell, the
+// reference every adapter is measured against (GUIDE, "The emulated cell"; thesis 2.3, 3.5.4).
+//
+// It owns the cell's parts and steps them together, one 4 ms controller cycle at a time, on its
+// SimulatedClock: the robot (EmulatedRobot: setpoint generator, joint controller, encoders, streams),
+// then the laser (EmulatedLaser: the equipment of the cycle's setpoint, the interlocks, the weld
+// record of the actual focal point). The controller uses the nominal model; the actual model of the
+// config (ActualRobotModel) turns the joints the arm really has into the poses of its tools in the
+// scene: T_B_T^a = DGM^a(q) · T_N_T. The cell is the IClock of its parts.
+//
+// The test hooks (emergency stop, door, weld record, actual tool poses) are on the cell, not on the
+// interfaces: they stand for the world around the controller. Every call, hooks included, first
+// catches the simulation up to the wall clock (a no-op at time_scale 0). Given the same calls at the
+// same simulated times and the same seed, every number is the same, at every time_scale.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <span>
+
+#include "rlw/core/result.hpp"
+#include "rlw/emulator/emulated_cell_config.hpp"
+#include "rlw/emulator/emulated_laser.hpp"
+#include "rlw/emulator/emulated_robot.hpp"
+#include "rlw/emulator/simulated_clock.hpp"
+#include "rlw/emulator/wall_clock.hpp"
+#include "rlw/emulator/weld_sample.hpp"
+#include "rlw/interfaces/i_clock.hpp"
+#include "rlw/kinematics/actual_robot_model.hpp"
+
+namespace rlw {
+
+class EmulatedCell final : public IClock {
+ public:
+  /// A cell at controller time 0, the arm at rest at config.q_initial_rad without power.
+  /// kInvalidArgument when the config does not validate. `wall` is the clock a positive
+  /// time_scale follows; it must outlive the cell.
+  static Result<std::unique_ptr<EmulatedCell>> create(const EmulatedCellConfig& config,
+                                                      WallClock& wall = steadyWallClock());
+  ~EmulatedCell() override;
+  EmulatedCell(const EmulatedCell&) = delete;
+  EmulatedCell& operator=(const EmulatedCell&) = delete;
+
+  EmulatedRobot& robot() noexcept { return *robot_; }
+  EmulatedLaser& laser() noexcept { return *laser_; }
+  const EmulatedCellConfig& config() const noexcept { return config_; }
+  const ActualRobotModel& actualModel() const noexcept { return actual_; }
+
+  /// The controller time, a whole number of cycles.
+  Nanoseconds now() override;
+  /// Steps the cell cycle by cycle until the controller time has reached `t_ns` (the first cycle
+  /// boundary at or after it), pacing against the wall clock at a positive time_scale.
+  /// kInvalidArgument for a time more than an hour ahead.
+  Status sleepUntil(Nanoseconds t_ns) override;
+
+  // Test hooks: the world around the controller.
+  /// Engages the emergency stop: the robot stops on its emergency ramp, then its power drops; the
+  /// laser's interlock opens (light off at once).
+  void pressEmergencyStop();
+  /// Releases it; power stays off until IRobot::enablePower.
+  void releaseEmergencyStop();
+  /// Closes or opens the laser station's door (an interlock; opening it stops the light at once).
+  void setDoorClosed(bool closed);
+  /// The weld record, oldest first (WeldSample); the span stays valid until clearWeldRecord().
+  std::span<const WeldSample> weldRecord();
+  /// Weld samples not recorded because the record was full (config.weld_record_capacity).
+  std::size_t weldSamplesDropped();
+  void clearWeldRecord();
+  /// T_B_T^a: where a tool T_N_T really is, in B: the actual model's DGM of the joints the arm
+  /// really has (before the encoders' noise), times T_N_T.
+  Pose actualToolPose(const Pose& T_N_T);
+
+ private:
+  friend class EmulatedRobot;
+  friend class EmulatedLaser;
+  EmulatedCell(const EmulatedCellConfig& config, const SimulatedClock& clock,
+               std::unique_ptr<MotionController> motion);
+
+  /// At a positive time_scale, steps until the simulation has caught up with the wall clock.
+  void catchUp() noexcept;
+  /// One controller cycle of every part.
+  void step() noexcept;
+
+  EmulatedCellConfig config_;
+  ActualRobotModel actual_;
+  SimulatedClock clock_;
+  std::unique_ptr<EmulatedRobot> robot_;
+  std::unique_ptr<EmulatedLaser> laser_;
+  bool door_closed_;
+  bool emergency_stop_ = false;
+};
+
+}  // namespace rlw

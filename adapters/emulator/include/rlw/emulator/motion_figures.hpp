@@ -1,0 +1,62 @@
+// rlw/emulator/motion_figures.hpp — the figures by which thesis 6.4.4 judges the setpoint
+// generator and the joint controller, computed from a robot's joint stream alone (so that they
+// can be measured on any IRobot): the desired tool motion of every sample (figures 6.6, 6.9) and
+// the tracking error of the flange (figure 6.10).
+//
+// Definitions, for the samples k = 0 … K of a run, cycle T_s:
+//   desired tool pose     T_F_T,k = T_B_F⁻¹ · DGM(q_d,k) · T_N_T (nominal model)
+//   desired tool speeds   v_k = |J_v(q_d,k) q̇_d,k| (mm/s), ω_k = |J_ω(q_d,k) q̇_d,k| (rad/s), J the
+//                         geometric Jacobian of the tool frame
+//   accelerations         |v_k − v_k−1| / T_s and |ω_k − ω_k−1| / T_s: the rate of change of the
+//                         speeds, which the motion descriptor bounds (centripetal terms are not)
+//   tracking error        e_k = |p_N(q_d,k) − p_N(q_m,k)|: the distance between the flange origins
+//                         of the desired and the measured joints (nominal DGM)
+//   constant velocity     the samples at which the speeds have changed by less than
+//                         kSteadyLinearAccelerationMmS2 and kSteadyAngularAccelerationRadS2 per
+//                         second for the last kSteadyWindowNs, while moving
+#pragma once
+
+#include <span>
+
+#include <Eigen/Core>
+
+#include "rlw/core/units.hpp"
+#include "rlw/geometry/pose.hpp"
+#include "rlw/interfaces/joint_sample.hpp"
+#include "rlw/kinematics/robot_spec.hpp"
+#include "rlw/motion/frame.hpp"
+#include "rlw/motion/tool.hpp"
+
+namespace rlw {
+
+inline constexpr double kSteadyLinearAccelerationMmS2 = 10.0;
+inline constexpr double kSteadyAngularAccelerationRadS2 = degToRad(6.0);
+inline constexpr Nanoseconds kSteadyWindowNs = 48'000'000;
+
+/// The desired motion of the tool at one sample, and the flange's tracking error there.
+struct ToolMotion {
+  Pose T_F_T;
+  Eigen::Vector3d linear_velocity_mm_s = Eigen::Vector3d::Zero();    ///< of the tool origin, in B
+  Eigen::Vector3d angular_velocity_rad_s = Eigen::Vector3d::Zero();  ///< in B
+  double tracking_error_mm = 0.0;
+};
+
+ToolMotion toolMotion(const RobotGeometry& geometry, const Tool& tool, const Frame& frame,
+                      const JointSample& sample) noexcept;
+
+struct MotionFigures {
+  double duration_s = 0.0;  ///< from the first sample to the last
+  double peak_linear_speed_mm_s = 0.0;
+  double peak_angular_speed_rad_s = 0.0;
+  double peak_linear_acceleration_mm_s2 = 0.0;
+  double peak_angular_acceleration_rad_s2 = 0.0;
+  double max_tracking_error_mm = 0.0;
+  /// The largest tracking error at the constant-velocity samples (0 when there are none).
+  double max_tracking_error_constant_velocity_mm = 0.0;
+};
+
+/// The figures of consecutive samples (one per cycle) of a run.
+MotionFigures motionFigures(const RobotGeometry& geometry, const Tool& tool, const Frame& frame,
+                            std::span<const JointSample> samples) noexcept;
+
+}  // namespace rlw

@@ -1,0 +1,114 @@
+// emulated_cell.cpp — the emulated cell: creation, the cycle of its parts, the clock and the test
+// hooks (rlw/emulator/emulated_cell.hpp).
+#include "rlw/emulator/emulated_cell.hpp"
+
+#include <utility>
+
+namespace rlw {
+namespace {
+
+// IClock::sleepUntil refuses times further ahead than this (a likely unit mistake).
+constexpr Nanoseconds kLongestSleepNs = 3'600'000'000'000;
+
+}  // namespace
+
+Result<std::unique_ptr<EmulatedCell>> EmulatedCell::create(const EmulatedCellConfig& config,
+                                                           WallClock& wall) {
+  if (Status valid = config.validate(); !valid.ok()) return valid.error();
+  Result<std::unique_ptr<MotionController>> motion =
+      MotionController::create(config.robot, config.motion, config.q_initial_rad);
+  if (!motion.ok()) return motion.error();
+  const Result<SimulatedClock> clock =
+      SimulatedClock::create(config.motion.cycle_ns, config.time_scale, wall);
+  if (!clock.ok()) return clock.error();
+  return std::unique_ptr<EmulatedCell>(new EmulatedCell(config, *clock, std::move(*motion)));
+}
+
+EmulatedCell::EmulatedCell(const EmulatedCellConfig& config, const SimulatedClock& clock,
+                           std::unique_ptr<MotionController> motion)
+    : config_(config),
+      actual_(ActualRobotModel::generate(config.robot.geometry, config.actual_model, config.actual_model_seed,
+                                         config.actual_model_magnitudes)),
+      clock_(clock),
+      robot_(new EmulatedRobot(*this, config, std::move(motion))),
+      laser_(new EmulatedLaser(*this, config.door_closed, config.weld_record_capacity)),
+      door_closed_(config.door_closed) {}
+
+EmulatedCell::~EmulatedCell() = default;
+
+void EmulatedCell::catchUp() noexcept {
+  for (std::uint64_t behind = clock_.cyclesBehind(); behind > 0; --behind) step();
+}
+
+void EmulatedCell::step() noexcept {
+  const Nanoseconds t_end_ns = clock_.now() + clock_.cycleNs();
+  const Setpoint setpoint = robot_->step(t_end_ns);
+  clock_.advance();
+  laser_->applyEquipment(setpoint.equipment, setpoint.moving);
+  if (laser_->firing()) {
+    const Pose T_B_L = actual_.dgm(robot_->trueJoints()) * config_.T_N_L;
+    laser_->record(t_end_ns, T_B_L.position(), -T_B_L.transformVector(Eigen::Vector3d::UnitZ()));
+  }
+}
+
+Nanoseconds EmulatedCell::now() {
+  catchUp();
+  return clock_.now();
+}
+
+Status EmulatedCell::sleepUntil(Nanoseconds t_ns) {
+  catchUp();
+  if (t_ns - clock_.now() > kLongestSleepNs) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "sleepUntil {} s is {} s ahead of the controller time; at most an hour is allowed",
+                         nsToSeconds(t_ns), nsToSeconds(t_ns - clock_.now()));
+  }
+  while (clock_.now() < t_ns) {
+    clock_.paceNextCycle();
+    step();
+  }
+  return {};
+}
+
+void EmulatedCell::pressEmergencyStop() {
+  catchUp();
+  emergency_stop_ = true;
+  robot_->pressEmergencyStop();
+  laser_->setInterlocks(door_closed_, emergency_stop_);
+}
+
+void EmulatedCell::releaseEmergencyStop() {
+  catchUp();
+  emergency_stop_ = false;
+  robot_->releaseEmergencyStop();
+  laser_->setInterlocks(door_closed_, emergency_stop_);
+}
+
+void EmulatedCell::setDoorClosed(bool closed) {
+  catchUp();
+  door_closed_ = closed;
+  laser_->setInterlocks(door_closed_, emergency_stop_);
+}
+
+std::span<const WeldSample> EmulatedCell::weldRecord() {
+  catchUp();
+  return laser_->record_;
+}
+
+std::size_t EmulatedCell::weldSamplesDropped() {
+  catchUp();
+  return laser_->record_dropped_;
+}
+
+void EmulatedCell::clearWeldRecord() {
+  catchUp();
+  laser_->record_.clear();
+  laser_->record_dropped_ = 0;
+}
+
+Pose EmulatedCell::actualToolPose(const Pose& T_N_T) {
+  catchUp();
+  return actual_.dgm(robot_->trueJoints()) * T_N_T;
+}
+
+}  // namespace rlw

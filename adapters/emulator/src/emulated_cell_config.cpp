@@ -1,0 +1,43 @@
+// emulated_cell_config.cpp — validation of the emulated cell's configuration
+// (rlw/emulator/emulated_cell_config.hpp).
+#include "rlw/emulator/emulated_cell_config.hpp"
+
+#include <cmath>
+
+namespace rlw {
+
+Status EmulatedCellConfig::validate() const noexcept {
+  if (Status s = robot.validate(); !s.ok()) return s;
+  const ActualModelMagnitudes& m = actual_model_magnitudes;
+  if (!(m.encoder_offset_mean_abs_rad >= 0.0) || !(m.arm_length_sigma_mm >= 0.0) ||
+      !(m.link_angle_sigma_rad >= 0.0) || !std::isfinite(m.encoder_offset_mean_abs_rad) ||
+      !std::isfinite(m.arm_length_sigma_mm) || !std::isfinite(m.link_angle_sigma_rad)) {
+    return Error(ErrorKind::kInvalidArgument, "actual model magnitudes must be non-negative and finite");
+  }
+  if (!(time_scale >= 0.0) || !std::isfinite(time_scale)) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "time_scale {} must be 0 (as fast as possible) or a positive finite factor of the "
+                         "wall clock",
+                         time_scale);
+  }
+  if (Status s = robot.limits.checkPosition(q_initial_rad); !s.ok()) {
+    return Error::format(ErrorKind::kInvalidArgument, "initial joints: {}", s.error().message());
+  }
+  if (motion.cycle_ns <= 0) {
+    return Error::format(ErrorKind::kInvalidArgument, "controller cycle {} ns must be positive",
+                         motion.cycle_ns);
+  }
+  if (Status s = joint_controller.validate(); !s.ok()) return s;
+  if (!(encoder_resolution_rad > 0.0) || !std::isfinite(encoder_resolution_rad)) {
+    return Error::format(ErrorKind::kInvalidArgument, "encoder resolution {} rad must be positive and finite",
+                         encoder_resolution_rad);
+  }
+  if (sample_capacity == 0 || trigger_capacity == 0) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "stream capacities (joint samples {}, trigger events {}) must be positive",
+                         sample_capacity, trigger_capacity);
+  }
+  return {};
+}
+
+}  // namespace rlw

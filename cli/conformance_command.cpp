@@ -1,0 +1,118 @@
+// conformance_command.cpp — `rlw conformance`: certifies robot adapters against the conformance
+// profiles (GUIDE, "Conformance"; docs/conformance.md). The JSON certificate goes to standard
+// output (or --json FILE), the readable summary to standard error, JUnit XML to --junit FILE; the
+// exit code is 1 when a check fails.
+#include <algorithm>
+#include <fstream>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "json_writer.hpp"
+#include "rlw/conformance/certificate_json.hpp"
+#include "rlw/conformance/junit_xml.hpp"
+#include "rlw/conformance/profile.hpp"
+#include "rlw/conformance/report_summary.hpp"
+#include "rlw/conformance/runner.hpp"
+
+namespace rlw::cli {
+namespace {
+
+constexpr std::string_view kWords = "conformance";
+
+constexpr OptionSpec kOptions[] = {
+    {"robot", true, "the adapters to certify, comma-separated (--list names them)"},
+    {"profile", true, "the profiles to run, comma-separated (default: all; --list names them)"},
+    {"junit", true, "also write JUnit XML to this file"},
+    {"json", true, "write the JSON certificate to this file instead of standard output"},
+    {"list", false, "print the adapters, profiles and checks as JSON and run nothing"},
+};
+
+// "a,b" → {"a", "b"}; empty items are dropped.
+std::vector<std::string> names(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    if (comma > start) out.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return out;
+}
+
+Status writeFile(const std::string& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary);
+  out << content;
+  out.close();
+  if (!out) return Error::format(ErrorKind::kIo, "cannot write '{}'", path);
+  return {};
+}
+
+int list(Io& io) {
+  JsonWriter w;
+  w.beginObject().key("robots").beginArray();
+  for (const std::string& a : conformance::registeredAdapters()) w.value(a);
+  w.endArray().key("profiles").beginArray();
+  for (const conformance::Profile& p : conformance::profiles()) {
+    w.beginObject()
+        .key("name")
+        .value(p.name)
+        .key("description")
+        .value(p.description)
+        .key("checks")
+        .beginArray();
+    for (const std::string& c : conformance::registeredChecks(p)) w.value(c);
+    w.endArray().endObject();
+  }
+  w.endArray().endObject();
+  io.out << w.str() << '\n';
+  return kExitOk;
+}
+
+int run(const Arguments& args, Io& io) {
+  if (args.has("list")) return list(io);
+  conformance::RunOptions options;
+  options.adapters = names(args.value("robot").value_or(""));
+  options.profiles = names(args.value("profile").value_or(""));
+  const Result<conformance::ConformanceReport> report = conformance::runConformance(options);
+  if (!report.ok()) {
+    const ErrorKind kind = report.error().kind();
+    return reportError(io, kWords, report.error(),
+                       kind == ErrorKind::kNotFound || kind == ErrorKind::kInvalidArgument);
+  }
+  io.err << conformance::reportSummary(*report);
+  const std::string certificate = conformance::certificateJson(*report);
+  if (const auto path = args.value("json")) {
+    if (const Status written = writeFile(*path, certificate + '\n'); !written.ok()) {
+      return reportError(io, kWords, written.error());
+    }
+  } else {
+    io.out << certificate << '\n';
+  }
+  if (const auto path = args.value("junit")) {
+    if (const Status written = writeFile(*path, conformance::junitXml(*report)); !written.ok()) {
+      return reportError(io, kWords, written.error());
+    }
+  }
+  return report->passed() ? kExitOk : kExitFailed;
+}
+
+}  // namespace
+
+const Command kConformanceCommand = {
+    "conformance",
+    "certify a robot adapter: run the conformance profiles, write the certificate",
+    "rlw conformance --robot NAME[,NAME...] [--profile NAME[,NAME...]] [--junit FILE] [--json FILE] | --list",
+    "Runs the conformance profiles (default: all) against the adapters this build certifies, each\n"
+    "check on a fresh robot, with googletest in a child of this process. Prints the JSON\n"
+    "certificate (suite, SDK and git versions, the adapters, every check with its verdict and its\n"
+    "figures against their thresholds) on standard output, or writes it to --json FILE; prints a\n"
+    "readable summary, one line per check and per figure, on standard error; writes JUnit XML to\n"
+    "--junit FILE. Exit code 0 when every check passed or was skipped, 1 when one failed, 2 for an\n"
+    "unknown robot or profile. --list prints {\"robots\":[...],\"profiles\":[{\"name\",\"description\",\n"
+    "\"checks\"}]}. Checks, figures and thresholds: docs/conformance.md.",
+    kOptions,
+    run};
+
+}  // namespace rlw::cli

@@ -1,0 +1,127 @@
+// sim_motion_command.cpp — `rlw sim motion`: the line and corner experiments of thesis 6.4.4 on the
+// emulated robot (adapters/emulator: MotionExperiment, MotionFigures), with a summary of the desired
+// motion and the tracking error, and optionally every cycle as CSV.
+#include <fstream>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include "json_writer.hpp"
+#include "rlw/core/units.hpp"
+#include "rlw/emulator/emulated_cell.hpp"
+#include "rlw/emulator/motion_experiment.hpp"
+#include "rlw/emulator/motion_figures.hpp"
+
+namespace rlw::cli {
+namespace {
+
+constexpr std::string_view kWords = "sim motion";
+
+constexpr OptionSpec kOptions[] = {
+    {"scenario", true, "line or corner (thesis 6.4.4, figures 6.5 and 6.7)"},
+    {"csv", true, "also write one row per 4 ms cycle to this file"},
+    {"seed", true, "seed of the emulated cell: the encoders' noise (default 1)"},
+};
+
+constexpr std::string_view kCsvHeader =
+    "t_s,q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,q6_deg,qd1_degps,qd2_degps,qd3_degps,qd4_degps,qd5_degps,qd6_"
+    "degps,"
+    "x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,v_mmps,w_degps,qm1_deg,qm2_deg,qm3_deg,qm4_deg,qm5_deg,qm6_deg";
+
+Status writeCsv(const std::string& path, const MotionExperiment& experiment, const MotionRun& run) {
+  std::ofstream out(path, std::ios::binary);
+  out << kCsvHeader << '\n';
+  const Nanoseconds t0 = run.samples.front().t_ns;
+  for (const JointSample& s : run.samples) {
+    const ToolMotion m = toolMotion(run.info.spec.geometry, experiment.tool, experiment.frame, s);
+    const JointVector q = jointsToDegrees(s.q_desired_rad);
+    const JointVector qd = jointsToDegrees(s.qd_desired_rad_s);
+    const JointVector qm = jointsToDegrees(s.q_measured_rad);
+    const Eigen::Vector3d& p = m.T_F_T.position();
+    const EulerXyz e = m.T_F_T.eulerXyz();
+    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                       nsToSeconds(s.t_ns - t0), q[0], q[1], q[2], q[3], q[4], q[5], qd[0], qd[1], qd[2],
+                       qd[3], qd[4], qd[5], p.x(), p.y(), p.z(), radToDeg(e.rx), radToDeg(e.ry),
+                       radToDeg(e.rz), m.linear_velocity_mm_s.norm(),
+                       radToDeg(m.angular_velocity_rad_s.norm()), qm[0], qm[1], qm[2], qm[3], qm[4], qm[5]);
+  }
+  out.close();
+  if (!out) return Error::format(ErrorKind::kIo, "cannot write '{}'", path);
+  return {};
+}
+
+int run(const Arguments& args, Io& io) {
+  const auto name = args.value("scenario");
+  if (!name) {
+    return reportError(
+        io, kWords, Error(ErrorKind::kInvalidArgument, "--scenario NAME is required; names: line, corner"));
+  }
+  const Result<MotionExperimentKind> kind = motionExperimentFromName(*name);
+  if (!kind.ok()) return reportError(io, kWords, kind.error(), true);
+  const Result<std::uint64_t> seed = args.unsignedInteger("seed", 1);
+  if (!seed.ok()) return reportError(io, kWords, seed.error(), true);
+
+  EmulatedCellConfig config = EmulatedCellConfig::defaults();
+  config.seed = *seed;
+  Result<std::unique_ptr<EmulatedCell>> cell = EmulatedCell::create(config);
+  if (!cell.ok()) return reportError(io, kWords, cell.error());
+  const MotionExperiment experiment = MotionExperiment::make(*kind);
+  const Result<MotionRun> run = runMotionExperiment((*cell)->robot(), **cell, experiment);
+  if (!run.ok()) return reportError(io, kWords, run.error());
+  if (const auto csv = args.value("csv")) {
+    if (Status written = writeCsv(*csv, experiment, *run); !written.ok()) {
+      return reportError(io, kWords, written.error());
+    }
+  }
+
+  const MotionFigures f =
+      motionFigures(run->info.spec.geometry, experiment.tool, experiment.frame, run->samples);
+  JsonWriter w;
+  w.beginObject();
+  w.key("scenario").value(toString(*kind));
+  w.key("duration_s").value(f.duration_s);
+  w.key("peak_linear_speed_mm_s").value(f.peak_linear_speed_mm_s);
+  w.key("peak_angular_speed_deg_s").value(radToDeg(f.peak_angular_speed_rad_s));
+  w.key("peak_linear_acceleration_mm_s2").value(f.peak_linear_acceleration_mm_s2);
+  w.key("peak_angular_acceleration_deg_s2").value(radToDeg(f.peak_angular_acceleration_rad_s2));
+  w.key("max_tracking_error_mm").value(f.max_tracking_error_mm);
+  w.key("max_tracking_error_constant_velocity_mm").value(f.max_tracking_error_constant_velocity_mm);
+  w.key("cycles").value(static_cast<std::uint64_t>(run->samples.size() - 1));
+  w.key("seed").value(*seed);
+  w.endObject();
+  io.out << w.str() << '\n';
+  return kExitOk;
+}
+
+}  // namespace
+
+const Command kSimMotionCommand = {
+    "sim motion",
+    "the line and corner experiments of thesis 6.4.4 on the emulated robot",
+    "rlw sim motion --scenario line|corner [--csv FILE] [--seed N]",
+    "Runs a setpoint-generator experiment of thesis 6.4.4 on the emulated RX90 carrying the laser\n"
+    "tool (docs/emulator.md): moves to the first location, waits there at rest, then follows\n"
+    "  line    locations at 0, 50, 150, 200, 300 mm; 50, 100, 25, 100 mm/s; 1 m/s^2\n"
+    "  corner  7 locations, a 90 deg corner of radius 50 mm turning the tool 90 deg about z;\n"
+    "          100 mm/s, 60 deg/s, 1 m/s^2, 600 deg/s^2\n"
+    "and prints, over the samples from the start at rest to the end at rest (one per 4 ms cycle):\n"
+    "  duration_s                         time from the start to the end\n"
+    "  peak_linear_speed_mm_s             max |J_v(q_d) qd_d|: the desired speed of the tool origin\n"
+    "  peak_angular_speed_deg_s           max |J_w(q_d) qd_d|: the desired rotational speed\n"
+    "  peak_linear_acceleration_mm_s2     max |v_k - v_k-1| / 4 ms: the rate of change of that speed\n"
+    "  peak_angular_acceleration_deg_s2   the same for the rotational speed\n"
+    "  max_tracking_error_mm              max |p_N(q_d) - p_N(q_m)|: flange origin of the desired vs\n"
+    "                                     the measured joints (nominal DGM)\n"
+    "  max_tracking_error_constant_velocity_mm  the same where both speeds have been constant\n"
+    "                                     (within 10 mm/s^2 and 6 deg/s^2) for 48 ms\n"
+    "  cycles, seed                       the number of cycles after the start; the seed\n"
+    "as {\"scenario\":..,\"duration_s\":..,...}. --csv writes the header\n"
+    "  t_s,q1_deg..q6_deg,qd1_degps..qd6_degps,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,v_mmps,w_degps,\n"
+    "  qm1_deg..qm6_deg\n"
+    "and one row per cycle: time since the start, desired joints and joint speeds, the desired tool\n"
+    "pose in the experiment's frame (X-Y-Z Euler), desired tool speeds, measured joints.",
+    kOptions,
+    run};
+
+}  // namespace rlw::cli

@@ -1,0 +1,101 @@
+// conformance_command_test.cpp — `rlw conformance`: the emulator passes every check of
+// Robot.Motion; the certificate on standard output or in a file, the summary on standard error,
+// the JUnit XML; the listing; unknown names as usage errors.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "run_rlw.hpp"
+
+namespace rlw::cli::test {
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string temporaryPath(const std::string& name) { return testing::TempDir() + "rlw_conformance_" + name; }
+
+TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
+  const std::string junit = temporaryPath("junit.xml");
+  const Outcome o = runRlw({"conformance", "--robot", "emulator", "--junit", junit});
+  ASSERT_EQ(o.code, 0) << o.err;
+  ASSERT_EQ(lines(o.out).size(), 1U);
+  const auto json = parseJson(o.out);
+  const auto& f = json.fields();
+  EXPECT_EQ(f.at("verdict").string_value(), "pass");
+  EXPECT_EQ(f.at("suite_version").string_value(), "0.1.0");
+  EXPECT_FALSE(f.at("sdk_version").string_value().empty());
+  EXPECT_FALSE(f.at("git_revision").string_value().empty());
+  const auto& adapters = f.at("adapters").list_value().values();
+  ASSERT_EQ(adapters.size(), 2);  // the emulated RX90 and RX130
+  EXPECT_EQ(adapters[0].struct_value().fields().at("name").string_value(), "emulator");
+  EXPECT_FALSE(adapters[0].struct_value().fields().at("version").string_value().empty());
+  const auto& checks = f.at("checks").list_value().values();
+  ASSERT_EQ(checks.size(), 22);
+  EXPECT_EQ(number(f.at("passed")), 22.0);
+  for (const auto& c : checks) {
+    const auto& check = c.struct_value().fields();
+    EXPECT_EQ(check.at("verdict").string_value(), "pass") << check.at("id").string_value();
+    EXPECT_EQ(check.at("profile").string_value(), "Robot.Motion");
+    const auto& figures = check.at("figures").list_value().values();
+    EXPECT_FALSE(figures.empty()) << check.at("id").string_value();
+    for (const auto& figure : figures) {
+      const auto& fig = figure.struct_value().fields();
+      ASSERT_EQ(fig.count("threshold"), 1U) << fig.at("name").string_value();
+      EXPECT_LE(number(fig.at("value")), number(fig.at("threshold"))) << fig.at("name").string_value();
+    }
+  }
+  EXPECT_NE(o.err.find("PASS emulator/RobotMotion.PassesThroughEveryLocation/rx90"), std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("max_location_miss_um"), std::string::npos);
+  EXPECT_NE(o.err.find("22 checks: 22 passed, 0 failed, 0 skipped: PASS"), std::string::npos) << o.err;
+  const std::string xml = readFile(junit);
+  EXPECT_NE(xml.find("tests=\"22\" failures=\"0\""), std::string::npos) << xml.substr(0, 300);
+  EXPECT_NE(xml.find("<property name=\"threshold_max_joint_velocity_jump_rad_s\""), std::string::npos);
+  std::remove(junit.c_str());
+}
+
+TEST(Conformance, TheCertificateGoesToTheJsonFileInstead) {
+  const std::string path = temporaryPath("certificate.json");
+  const Outcome o =
+      runRlw({"conformance", "--robot", "emulator", "--profile", "Robot.Motion", "--json", path});
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(o.out.empty());
+  const auto json = parseJson(readFile(path));
+  EXPECT_EQ(json.fields().at("profiles").list_value().values(0).string_value(), "Robot.Motion");
+  EXPECT_EQ(json.fields().at("checks").list_value().values_size(), 22);
+  std::remove(path.c_str());
+}
+
+TEST(Conformance, ListsTheRobotsProfilesAndChecks) {
+  const Outcome o = runRlw({"conformance", "--list"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto json = parseJson(o.out);
+  EXPECT_EQ(json.fields().at("robots").list_value().values(0).string_value(), "emulator");
+  const auto& profile = json.fields().at("profiles").list_value().values(0).struct_value().fields();
+  EXPECT_EQ(profile.at("name").string_value(), "Robot.Motion");
+  EXPECT_EQ(profile.at("checks").list_value().values_size(), 11);
+}
+
+TEST(Conformance, UnknownNamesAreUsageErrorsListingWhatIsAllowed) {
+  const Outcome robot = runRlw({"conformance", "--robot", "acme"});
+  EXPECT_EQ(robot.code, 2);
+  EXPECT_TRUE(robot.out.empty());
+  EXPECT_EQ(robot.err,
+            "rlw conformance: not_found: unknown robot adapter 'acme'; this build certifies: emulator\n");
+  const Outcome profile = runRlw({"conformance", "--robot", "emulator", "--profile", "Robot.Dance"});
+  EXPECT_EQ(profile.code, 2);
+  EXPECT_EQ(profile.err,
+            "rlw conformance: not_found: unknown profile 'Robot.Dance'; profiles are: Robot.Motion\n");
+  const Outcome none = runRlw({"conformance"});
+  EXPECT_EQ(none.code, 2);
+  EXPECT_EQ(none.err,
+            "rlw conformance: invalid_argument: choose a robot adapter; this build certifies: emulator\n");
+}
+
+}  // namespace
+}  // namespace rlw::cli::test

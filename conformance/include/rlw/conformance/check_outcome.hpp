@@ -1,0 +1,28 @@
+// rlw/conformance/check_outcome.hpp — CheckOutcome: what one conformance check found: its figures,
+// the problems that are not figures (a refused command, a wrong stop reason), or why it could not
+// run (GUIDE, "Conformance").
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rlw/conformance/figure.hpp"
+
+namespace rlw::conformance {
+
+struct CheckOutcome {
+  std::vector<Figure> figures;
+  std::vector<std::string> problems;
+  /// Why the check could not run (then it neither passes nor fails).
+  std::optional<std::string> skipped;
+
+  /// Adds a figure; a figure of the same name already there keeps the worse of the two.
+  void add(const Figure& figure);
+  /// No problem and every figure within its threshold.
+  bool passed() const noexcept;
+  /// The figure of that name, or nullptr.
+  const Figure* find(const std::string& name) const noexcept;
+};
+
+}  // namespace rlw::conformance

@@ -1,0 +1,15 @@
+// rlw/conformance/report_summary.hpp — the readable summary of a conformance run: per check the
+// verdict, and every figure with its threshold (GUIDE, "Conformance": the report says both).
+#pragma once
+
+#include <string>
+
+#include "rlw/conformance/conformance_report.hpp"
+
+namespace rlw::conformance {
+
+/// Several lines: the build and the adapters, then per check "PASS|FAIL|SKIP <id>" and one indented
+/// line per figure and message, then the counts.
+std::string reportSummary(const ConformanceReport& report);
+
+}  // namespace rlw::conformance

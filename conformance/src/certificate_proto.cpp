@@ -1,0 +1,77 @@
+// certificate_proto.cpp — the report's protobuf form (certificate_proto.hpp).
+#include "certificate_proto.hpp"
+
+namespace rlw::conformance {
+namespace {
+
+Verdict verdictFromString(const std::string& text) {
+  if (text == toString(Verdict::kPass)) return Verdict::kPass;
+  if (text == toString(Verdict::kSkip)) return Verdict::kSkip;
+  return Verdict::kFail;
+}
+
+}  // namespace
+
+proto::Certificate toProto(const ConformanceReport& report) {
+  proto::Certificate c;
+  c.set_suite_version(report.suite_version);
+  c.set_sdk_version(report.sdk_version);
+  c.set_git_revision(report.git_revision);
+  for (const AdapterReport& a : report.adapters) {
+    proto::Adapter* out = c.add_adapters();
+    out->set_name(a.name);
+    out->set_robot(a.robot);
+    out->set_reported_name(a.reported_name);
+    out->set_version(a.version);
+    out->set_robot_model(a.robot_model);
+  }
+  for (const std::string& p : report.profiles) c.add_profiles(p);
+  for (const CheckReport& check : report.checks) {
+    proto::Check* out = c.add_checks();
+    out->set_id(check.id);
+    out->set_profile(check.profile);
+    out->set_name(check.name);
+    out->set_adapter(check.adapter);
+    out->set_robot(check.robot);
+    out->set_verdict(std::string(toString(check.verdict)));
+    for (const Figure& f : check.figures) {
+      proto::Figure* figure = out->add_figures();
+      figure->set_name(f.name);
+      figure->set_value(f.value);
+      if (f.threshold) figure->set_threshold(*f.threshold);
+      figure->set_where(f.where);
+      figure->set_passed(f.passed());
+    }
+    for (const std::string& m : check.messages) out->add_messages(m);
+  }
+  c.set_verdict(report.passed() ? "pass" : "fail");
+  c.set_passed(static_cast<std::uint32_t>(report.count(Verdict::kPass)));
+  c.set_failed(static_cast<std::uint32_t>(report.count(Verdict::kFail)));
+  c.set_skipped(static_cast<std::uint32_t>(report.count(Verdict::kSkip)));
+  return c;
+}
+
+ConformanceReport fromProto(const proto::Certificate& c) {
+  ConformanceReport report;
+  report.suite_version = c.suite_version();
+  report.sdk_version = c.sdk_version();
+  report.git_revision = c.git_revision();
+  for (const proto::Adapter& a : c.adapters()) {
+    report.adapters.push_back({a.name(), a.robot(), a.reported_name(), a.version(), a.robot_model()});
+  }
+  report.profiles.assign(c.profiles().begin(), c.profiles().end());
+  for (const proto::Check& in : c.checks()) {
+    CheckReport check{
+        in.id(), in.profile(), in.name(), in.adapter(), in.robot(), verdictFromString(in.verdict()), {}, {}};
+    for (const proto::Figure& f : in.figures()) {
+      check.figures.push_back({f.name(), f.value(),
+                               f.has_threshold() ? std::optional<double>(f.threshold()) : std::nullopt,
+                               f.where()});
+    }
+    check.messages.assign(in.messages().begin(), in.messages().end());
+    report.checks.push_back(std::move(check));
+  }
+  return report;
+}
+
+}  // namespace rlw::conformance

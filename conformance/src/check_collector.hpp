@@ -1,0 +1,27 @@
+// check_collector.hpp — CheckCollector: the conformance runner's googletest event listener. It turns
+// every finished test of a profile's suite into a CheckReport: googletest's verdict and messages,
+// the figures the test recorded (FigureRecorder) and the adapter its robot reported.
+#pragma once
+
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "rlw/conformance/conformance_report.hpp"
+
+namespace rlw::conformance {
+
+class CheckCollector : public testing::EmptyTestEventListener {
+ public:
+  void OnTestEnd(const testing::TestInfo& test) override;
+
+  /// The checks in the order they ran, and the adapters they ran against (each once).
+  const std::vector<CheckReport>& checks() const noexcept { return checks_; }
+  const std::vector<AdapterReport>& adapters() const noexcept { return adapters_; }
+
+ private:
+  std::vector<CheckReport> checks_;
+  std::vector<AdapterReport> adapters_;
+};
+
+}  // namespace rlw::conformance

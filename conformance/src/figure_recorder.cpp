@@ -1,0 +1,56 @@
+// figure_recorder.cpp — the process-wide figure record (rlw/conformance/figure_recorder.hpp).
+#include "rlw/conformance/figure_recorder.hpp"
+
+#include <gtest/gtest.h>
+
+namespace rlw::conformance {
+
+FigureRecorder& FigureRecorder::instance() {
+  static FigureRecorder recorder;
+  return recorder;
+}
+
+void FigureRecorder::recordFigure(const std::string& test_id, const Figure& figure) {
+  const std::lock_guard lock(mutex_);
+  figures_[test_id].push_back(figure);
+}
+
+void FigureRecorder::recordAdapter(const std::string& test_id, const AdapterReport& adapter) {
+  const std::lock_guard lock(mutex_);
+  adapters_[test_id] = adapter;
+}
+
+std::vector<Figure> FigureRecorder::figures(const std::string& test_id) const {
+  const std::lock_guard lock(mutex_);
+  const auto it = figures_.find(test_id);
+  return it == figures_.end() ? std::vector<Figure>{} : it->second;
+}
+
+std::optional<AdapterReport> FigureRecorder::adapter(const std::string& test_id) const {
+  const std::lock_guard lock(mutex_);
+  const auto it = adapters_.find(test_id);
+  if (it == adapters_.end()) return std::nullopt;
+  return it->second;
+}
+
+void FigureRecorder::clear() {
+  const std::lock_guard lock(mutex_);
+  figures_.clear();
+  adapters_.clear();
+}
+
+std::string currentTestId() {
+  const testing::TestInfo* test = testing::UnitTest::GetInstance()->current_test_info();
+  if (test == nullptr) return {};
+  return std::string(test->test_suite_name()) + "." + test->name();
+}
+
+void recordFigure(const Figure& figure) {
+  testing::Test::RecordProperty(figure.name, testing::PrintToString(figure.value));
+  if (figure.threshold) {
+    testing::Test::RecordProperty("threshold_" + figure.name, testing::PrintToString(*figure.threshold));
+  }
+  FigureRecorder::instance().recordFigure(currentTestId(), figure);
+}
+
+}  // namespace rlw::conformance

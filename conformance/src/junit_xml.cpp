@@ -1,0 +1,97 @@
+// junit_xml.cpp — a conformance run as JUnit XML (rlw/conformance/junit_xml.hpp).
+#include "rlw/conformance/junit_xml.hpp"
+
+#include <map>
+
+#include <fmt/format.h>
+
+namespace rlw::conformance {
+namespace {
+
+std::string escape(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
+      default:
+        // Other control characters are not allowed in XML 1.0.
+        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t') out += c;
+    }
+  }
+  return out;
+}
+
+std::string property(std::string_view name, double value) {
+  return fmt::format("        <property name=\"{}\" value=\"{}\"/>\n", escape(name), value);
+}
+
+}  // namespace
+
+std::string junitXml(const ConformanceReport& report) {
+  // One testsuite per googletest suite ("emulator/RobotMotion"), in the order of the checks.
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const CheckReport*>> suites;
+  for (const CheckReport& c : report.checks) {
+    const std::string suite = c.id.substr(0, c.id.find('.'));
+    if (suites[suite].empty()) order.push_back(suite);
+    suites[suite].push_back(&c);
+  }
+  std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out += fmt::format(
+      "<testsuites name=\"rlw conformance\" tests=\"{}\" failures=\"{}\" skipped=\"{}\" errors=\"0\">\n",
+      report.checks.size(), report.count(Verdict::kFail), report.count(Verdict::kSkip));
+  for (const std::string& suite : order) {
+    const std::vector<const CheckReport*>& checks = suites[suite];
+    std::size_t failures = 0;
+    std::size_t skipped = 0;
+    for (const CheckReport* c : checks) {
+      failures += c->verdict == Verdict::kFail ? 1 : 0;
+      skipped += c->verdict == Verdict::kSkip ? 1 : 0;
+    }
+    out += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" skipped=\"{}\" errors=\"0\">\n",
+                       escape(suite), checks.size(), failures, skipped);
+    for (const CheckReport* c : checks) {
+      out += fmt::format("    <testcase name=\"{}\" classname=\"{}\">\n",
+                         escape(c->id.substr(suite.size() + 1)), escape(suite));
+      if (!c->figures.empty()) {
+        out += "      <properties>\n";
+        for (const Figure& f : c->figures) {
+          out += property(f.name, f.value);
+          if (f.threshold) out += property("threshold_" + f.name, *f.threshold);
+        }
+        out += "      </properties>\n";
+      }
+      std::string messages;
+      for (const std::string& m : c->messages) messages += (messages.empty() ? "" : "\n") + m;
+      if (c->verdict == Verdict::kFail) {
+        const std::string first = c->messages.empty() ? std::string("failed") : c->messages.front();
+        out += fmt::format("      <failure message=\"{}\">{}</failure>\n", escape(first), escape(messages));
+      } else if (c->verdict == Verdict::kSkip) {
+        out += fmt::format("      <skipped message=\"{}\"/>\n", escape(messages));
+      }
+      out += "    </testcase>\n";
+    }
+    out += "  </testsuite>\n";
+  }
+  out += "</testsuites>\n";
+  return out;
+}
+
+}  // namespace rlw::conformance

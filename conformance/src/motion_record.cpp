@@ -1,0 +1,19 @@
+// motion_record.cpp — the tool pose of a motion record (rlw/conformance/motion_record.hpp).
+#include "rlw/conformance/motion_record.hpp"
+
+#include "rlw/kinematics/dgm.hpp"
+
+namespace rlw::conformance {
+
+Pose MotionRecord::toolPose(const JointVector& q) const noexcept {
+  return frame.T_B_F.inverse() * dgm(spec.geometry, q) * tool.T_N_T;
+}
+
+std::vector<Pose> MotionRecord::desiredToolPoses() const {
+  std::vector<Pose> poses;
+  poses.reserve(samples.size());
+  for (const JointSample& s : samples) poses.push_back(toolPose(s.q_desired_rad));
+  return poses;
+}
+
+}  // namespace rlw::conformance

@@ -1,0 +1,27 @@
+// profile.cpp — the conformance profiles (rlw/conformance/profile.hpp).
+#include "rlw/conformance/profile.hpp"
+
+#include <string>
+
+namespace rlw::conformance {
+namespace {
+
+constexpr Profile kProfiles[] = {
+    {"Robot.Motion", "RobotMotion",
+     "trajectory motion (thesis 6.3-6.4): continuity, descriptors, locations, stops, power, a silent host"},
+};
+
+}  // namespace
+
+std::span<const Profile> profiles() noexcept { return kProfiles; }
+
+Result<Profile> findProfile(std::string_view name) {
+  std::string allowed;
+  for (const Profile& p : kProfiles) {
+    if (p.name == name) return p;
+    allowed += (allowed.empty() ? "" : ", ") + std::string(p.name);
+  }
+  return Error::format(ErrorKind::kNotFound, "unknown profile '{}'; profiles are: {}", name, allowed);
+}
+
+}  // namespace rlw::conformance

@@ -1,0 +1,45 @@
+// report_summary.cpp — the readable summary of a conformance run (rlw/conformance/report_summary.hpp).
+#include "rlw/conformance/report_summary.hpp"
+
+#include <fmt/format.h>
+
+namespace rlw::conformance {
+namespace {
+
+std::string_view label(Verdict verdict) noexcept {
+  switch (verdict) {
+    case Verdict::kPass:
+      return "PASS";
+    case Verdict::kFail:
+      return "FAIL";
+    case Verdict::kSkip:
+      return "SKIP";
+  }
+  return "FAIL";
+}
+
+}  // namespace
+
+std::string reportSummary(const ConformanceReport& report) {
+  std::string out = fmt::format("conformance suite {}, SDK {}, git {}\n", report.suite_version,
+                                report.sdk_version, report.git_revision);
+  for (const AdapterReport& a : report.adapters) {
+    out += fmt::format("adapter {} ({}): {} {}, robot {}\n", a.name, a.robot, a.reported_name, a.version,
+                       a.robot_model);
+  }
+  for (const CheckReport& c : report.checks) {
+    out += fmt::format("{} {}\n", label(c.verdict), c.id);
+    for (const Figure& f : c.figures) {
+      const std::string threshold = f.threshold ? fmt::format("{:.4g}", *f.threshold) : std::string("-");
+      out += fmt::format("       {:<38} {:>11.4g} {:<2} {:<10} {}\n", f.name, f.value,
+                         f.threshold ? (f.passed() ? "<=" : ">") : "", threshold, f.where);
+    }
+    for (const std::string& m : c.messages) out += fmt::format("       {}\n", m);
+  }
+  out += fmt::format("{} checks: {} passed, {} failed, {} skipped: {}\n", report.checks.size(),
+                     report.count(Verdict::kPass), report.count(Verdict::kFail), report.count(Verdict::kSkip),
+                     report.passed() ? "PASS" : "FAIL");
+  return out;
+}
+
+}  // namespace rlw::conformance

@@ -1,0 +1,196 @@
+// runner.cpp — the conformance runner (rlw/conformance/runner.hpp): googletest in a forked child
+// of this process, a CheckCollector listening, the report back over a pipe as a serialised
+// certificate message.
+#include "rlw/conformance/runner.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "certificate_proto.hpp"
+#include "check_collector.hpp"
+#include "rlw/conformance/build_info.hpp"
+#include "rlw/conformance/figure_recorder.hpp"
+
+namespace rlw::conformance {
+namespace {
+
+struct RegisteredSuite {
+  std::string adapter;     ///< the instantiation's name: "emulator"
+  const Profile* profile;  ///< whose fixture it instantiates
+  const testing::TestSuite* suite;
+};
+
+// Every "<adapter>/<fixture>" suite of this binary whose fixture is a profile's. InitGoogleTest
+// registers the parameterised tests; in a googletest binary it has run already and does nothing.
+std::vector<RegisteredSuite> registeredSuites() {
+  testing::InitGoogleTest();
+  const testing::UnitTest& unit = *testing::UnitTest::GetInstance();
+  std::vector<RegisteredSuite> out;
+  for (int i = 0; i < unit.total_test_suite_count(); ++i) {
+    const testing::TestSuite* suite = unit.GetTestSuite(i);
+    const std::string name = suite->name();
+    const std::size_t slash = name.find('/');
+    if (slash == std::string::npos) continue;
+    for (const Profile& p : profiles()) {
+      if (p.suite == name.substr(slash + 1)) out.push_back({name.substr(0, slash), &p, suite});
+    }
+  }
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? std::string("none") : out;
+}
+
+bool writeAll(int fd, const std::string& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// The child: googletest with the filter, the default printer and XML writer removed (the report is
+// the output), the collected report written to `fd`. Never returns.
+[[noreturn]] void runChild(int fd, const std::string& filter, const std::vector<std::string>& profile_names) {
+  GTEST_FLAG_SET(filter, filter);
+  GTEST_FLAG_SET(also_run_disabled_tests, false);
+  GTEST_FLAG_SET(repeat, 1);
+  GTEST_FLAG_SET(shuffle, false);
+  GTEST_FLAG_SET(fail_fast, false);
+  GTEST_FLAG_SET(break_on_failure, false);
+  GTEST_FLAG_SET(throw_on_failure, false);
+  GTEST_FLAG_SET(list_tests, false);
+  testing::TestEventListeners& listeners = testing::UnitTest::GetInstance()->listeners();
+  delete listeners.Release(listeners.default_result_printer());
+  delete listeners.Release(listeners.default_xml_generator());
+  auto* collector = new CheckCollector;  // googletest owns the listeners
+  listeners.Append(collector);
+  FigureRecorder::instance().clear();
+  [[maybe_unused]] const int any_failed = RUN_ALL_TESTS();  // the verdicts are in the report
+  ConformanceReport report;
+  report.suite_version = std::string(kSuiteVersion);
+  report.sdk_version = std::string(sdkVersion());
+  report.git_revision = std::string(gitRevision());
+  report.adapters = collector->adapters();
+  report.profiles = profile_names;
+  report.checks = collector->checks();
+  const bool written = writeAll(fd, toProto(report).SerializeAsString());
+  close(fd);
+  _exit(written ? 0 : 3);
+}
+
+// Forks, runs the child, reads its report.
+Result<ConformanceReport> runForked(const std::string& filter,
+                                    const std::vector<std::string>& profile_names) {
+  int fds[2];
+  if (pipe(fds) != 0) {
+    return Error::format(ErrorKind::kInternal, "cannot create a pipe: {}", std::strerror(errno));
+  }
+  std::fflush(nullptr);  // nothing buffered is written twice
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    return Error::format(ErrorKind::kInternal, "cannot fork the conformance run: {}", std::strerror(errno));
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    runChild(fds[1], filter, profile_names);
+  }
+  close(fds[1]);
+  std::string bytes;
+  char buffer[65536];
+  for (;;) {
+    const ssize_t n = read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    bytes.append(buffer, static_cast<std::size_t>(n));
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status)) {
+    return Error::format(
+        ErrorKind::kInternal,
+        "the conformance run was killed by signal {} ({}): a check crashed; its standard error "
+        "says where",
+        WTERMSIG(status), strsignal(WTERMSIG(status)));
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    return Error::format(ErrorKind::kInternal, "the conformance run ended with exit code {}: a check exited",
+                         WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+  }
+  proto::Certificate certificate;
+  if (!certificate.ParseFromString(bytes)) {
+    return Error(ErrorKind::kInternal, "the conformance run's report could not be read");
+  }
+  return fromProto(certificate);
+}
+
+}  // namespace
+
+std::vector<std::string> registeredAdapters() {
+  std::vector<std::string> names;
+  for (const RegisteredSuite& s : registeredSuites()) names.push_back(s.adapter);
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+std::vector<std::string> registeredChecks(const Profile& profile) {
+  std::vector<std::string> checks;
+  for (const RegisteredSuite& s : registeredSuites()) {
+    if (s.profile->name != profile.name) continue;
+    for (int i = 0; i < s.suite->total_test_count(); ++i) {
+      const std::string name = s.suite->GetTestInfo(i)->name();
+      const std::string check = name.substr(0, name.find('/'));
+      if (std::find(checks.begin(), checks.end(), check) == checks.end()) checks.push_back(check);
+    }
+  }
+  return checks;
+}
+
+Result<ConformanceReport> runConformance(const RunOptions& options) {
+  const std::vector<std::string> adapters = registeredAdapters();
+  if (options.adapters.empty()) {
+    return Error::format(ErrorKind::kInvalidArgument, "choose a robot adapter; this build certifies: {}",
+                         joined(adapters));
+  }
+  for (const std::string& a : options.adapters) {
+    if (std::find(adapters.begin(), adapters.end(), a) == adapters.end()) {
+      return Error::format(ErrorKind::kNotFound, "unknown robot adapter '{}'; this build certifies: {}", a,
+                           joined(adapters));
+    }
+  }
+  std::vector<Profile> chosen;
+  if (options.profiles.empty()) chosen.assign(profiles().begin(), profiles().end());
+  for (const std::string& name : options.profiles) {
+    const Result<Profile> p = findProfile(name);
+    if (!p.ok()) return p.error();
+    chosen.push_back(*p);
+  }
+  std::string filter;
+  std::vector<std::string> profile_names;
+  for (const Profile& p : chosen) {
+    profile_names.emplace_back(p.name);
+    for (const std::string& a : options.adapters)
+      filter += (filter.empty() ? "" : ":") + a + "/" + std::string(p.suite) + ".*";
+  }
+  return runForked(filter, profile_names);
+}
+
+}  // namespace rlw::conformance

@@ -1,0 +1,9 @@
+# The conformance suite's own tests: the figures on recorded and synthetic joint streams, the
+# trajectories' reach, checks failing on deliberately broken robots, and — as a vendor's test binary
+# would — the Robot.Motion suite itself against the registered emulator. One binary (2 cores).
+file(GLOB RLW_CONFORMANCE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(rlw_conformance_tests ${RLW_CONFORMANCE_TEST_SOURCES})
+target_link_libraries(rlw_conformance_tests PRIVATE rlw::conformance rlw::conformance_adapters rlw::emulator
+                      protobuf::libprotobuf GTest::gtest_main rlw_compile_options)
+add_test(NAME rlw_conformance_tests COMMAND rlw_conformance_tests --gtest_brief=1)
+set_tests_properties(rlw_conformance_tests PROPERTIES TIMEOUT 600)

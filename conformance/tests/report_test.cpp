@@ -1,0 +1,113 @@
+// report_test.cpp — the certificate's JSON through protobuf's JSON mapping, the JUnit XML and the
+// summary of a report with a pass, a failure and a skip; the runner's refusals.
+#include <google/protobuf/struct.pb.h>
+#include <google/protobuf/util/json_util.h>
+#include <gtest/gtest.h>
+
+#include "rlw/conformance/certificate_json.hpp"
+#include "rlw/conformance/junit_xml.hpp"
+#include "rlw/conformance/report_summary.hpp"
+#include "rlw/conformance/runner.hpp"
+
+namespace rlw::conformance::test {
+namespace {
+
+ConformanceReport sampleReport() {
+  ConformanceReport r;
+  r.suite_version = "0.1.0";
+  r.sdk_version = "0.1.0";
+  r.git_revision = "unknown";
+  r.adapters = {{"acme", "rx90", "acme-cs8", "2.1", "rx90"}};
+  r.profiles = {"Robot.Motion"};
+  r.checks = {
+      {"acme/RobotMotion.PassesThroughEveryLocation/rx90",
+       "Robot.Motion",
+       "PassesThroughEveryLocation",
+       "acme",
+       "rx90",
+       Verdict::kPass,
+       {Figure{"max_location_miss_um", 0.04, 1.0, "corner, location 3 of 6"}},
+       {}},
+      {"acme/RobotMotion.StopDecelerates/rx90",
+       "Robot.Motion",
+       "StopDecelerates",
+       "acme",
+       "rx90",
+       Verdict::kFail,
+       {Figure{"stop_time_s", 0.3, 0.11, "stop-line"}, Figure{"info_only", 7.0, std::nullopt, ""}},
+       {"stop_time_s 0.3 exceeds 0.11 (stop-line) & <more>"}},
+      {"acme/RobotMotion.EmergencyStopDecelerates/rx90",
+       "Robot.Motion",
+       "EmergencyStopDecelerates",
+       "acme",
+       "rx90",
+       Verdict::kSkip,
+       {},
+       {"no hook"}},
+  };
+  return r;
+}
+
+TEST(CertificateJson, EveryFigureWithItsThresholdAndVerdict) {
+  const std::string json = certificateJson(sampleReport());
+  EXPECT_EQ(json.find('\n'), std::string::npos);
+  google::protobuf::Struct s;
+  ASSERT_TRUE(google::protobuf::util::JsonStringToMessage(json, &s).ok()) << json;
+  const auto& f = s.fields();
+  EXPECT_EQ(f.at("verdict").string_value(), "fail");
+  EXPECT_EQ(f.at("failed").number_value(), 1.0);
+  EXPECT_EQ(f.at("skipped").number_value(), 1.0);
+  EXPECT_EQ(f.at("adapters").list_value().values(0).struct_value().fields().at("version").string_value(),
+            "2.1");
+  const auto& checks = f.at("checks").list_value().values();
+  ASSERT_EQ(checks.size(), 3);
+  const auto& stop = checks[1].struct_value().fields();
+  EXPECT_EQ(stop.at("verdict").string_value(), "fail");
+  const auto& figures = stop.at("figures").list_value().values();
+  EXPECT_EQ(figures[0].struct_value().fields().at("threshold").number_value(), 0.11);
+  EXPECT_FALSE(figures[0].struct_value().fields().at("passed").bool_value());
+  EXPECT_EQ(figures[1].struct_value().fields().count("threshold"), 0U);  // for information only
+}
+
+TEST(JunitXml, OneTestcasePerCheckWithPropertiesFailuresAndSkips) {
+  const std::string xml = junitXml(sampleReport());
+  EXPECT_NE(xml.find("<testsuites name=\"rlw conformance\" tests=\"3\" failures=\"1\" skipped=\"1\""),
+            std::string::npos);
+  EXPECT_NE(xml.find("<testcase name=\"StopDecelerates/rx90\" classname=\"acme/RobotMotion\">"),
+            std::string::npos);
+  EXPECT_NE(xml.find("<property name=\"threshold_stop_time_s\" value=\"0.11\"/>"), std::string::npos);
+  EXPECT_NE(xml.find("&amp; &lt;more&gt;"), std::string::npos);
+  EXPECT_NE(xml.find("<skipped message=\"no hook\"/>"), std::string::npos);
+}
+
+TEST(ReportSummary, AVerdictPerCheckAndEveryFigureAgainstItsThreshold) {
+  const std::string text = reportSummary(sampleReport());
+  EXPECT_NE(text.find("PASS acme/RobotMotion.PassesThroughEveryLocation/rx90"), std::string::npos) << text;
+  EXPECT_NE(text.find("FAIL acme/RobotMotion.StopDecelerates/rx90"), std::string::npos);
+  EXPECT_NE(text.find("SKIP acme/RobotMotion.EmergencyStopDecelerates/rx90"), std::string::npos);
+  EXPECT_NE(text.find("stop_time_s"), std::string::npos);
+  EXPECT_NE(text.find("3 checks: 1 passed, 1 failed, 1 skipped: FAIL"), std::string::npos);
+}
+
+TEST(Runner, KnowsTheRegisteredAdaptersAndChecks) {
+  // The emulator of the registration file, and the faulty one of broken_robot_test.cpp.
+  EXPECT_EQ(registeredAdapters(), (std::vector<std::string>{"emulator", "faulty"}));
+  const std::vector<std::string> checks = registeredChecks(profiles().front());
+  EXPECT_EQ(checks.size(), 11U);
+  EXPECT_EQ(checks.front(), "JointPositionsMatchVelocities");
+}
+
+TEST(Runner, RefusesUnknownNamesAndListsTheAllowedOnes) {
+  const Result<ConformanceReport> robot = runConformance({{"nosuch"}, {}});
+  ASSERT_FALSE(robot.ok());
+  EXPECT_EQ(robot.error().kind(), ErrorKind::kNotFound);
+  EXPECT_EQ(robot.error().message(),
+            "unknown robot adapter 'nosuch'; this build certifies: emulator, faulty");
+  const Result<ConformanceReport> profile = runConformance({{"emulator"}, {"Robot.Nothing"}});
+  ASSERT_FALSE(profile.ok());
+  EXPECT_EQ(profile.error().message(), "unknown profile 'Robot.Nothing'; profiles are: Robot.Motion");
+  EXPECT_EQ(runConformance({}).error().kind(), ErrorKind::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace rlw::conformance::test
