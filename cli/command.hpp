@@ -52,5 +52,7 @@ extern const Command kSensorMeasureCommand;
 extern const Command kDemoCommand;
 extern const Command kConformanceCommand;
 extern const Command kSimMotionCommand;
+extern const Command kSimSyncCommand;
+extern const Command kSimSyncSweepCommand;
 
 }  // namespace rlw::cli

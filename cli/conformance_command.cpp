@@ -1,7 +1,8 @@
-// conformance_command.cpp — `rlw conformance`: certifies robot adapters against the conformance
-// profiles (GUIDE, "Conformance"; docs/conformance.md). The JSON certificate goes to standard
-// output (or --json FILE), the readable summary to standard error, JUnit XML to --junit FILE; the
-// exit code is 1 when a check fails.
+// conformance_command.cpp — `rlw conformance`: certifies robot adapters, and the cells they make
+// with sensor adapters, against the conformance profiles (GUIDE, "Conformance";
+// docs/conformance.md). The JSON certificate goes to standard output (or --json FILE), the
+// readable summary to standard error, JUnit XML to --junit FILE; the exit code is 1 when a check
+// fails.
 #include <algorithm>
 #include <fstream>
 #include <ostream>
@@ -22,7 +23,8 @@ namespace {
 constexpr std::string_view kWords = "conformance";
 
 constexpr OptionSpec kOptions[] = {
-    {"robot", true, "the adapters to certify, comma-separated (--list names them)"},
+    {"robot", true, "the robot adapters to certify, comma-separated (--list names them)"},
+    {"sensor", true, "the sensor adapters on them, comma-separated, for the cell profiles (Cell.Sync)"},
     {"profile", true, "the profiles to run, comma-separated (default: all; --list names them)"},
     {"junit", true, "also write JUnit XML to this file"},
     {"json", true, "write the JSON certificate to this file instead of standard output"},
@@ -53,6 +55,8 @@ int list(Io& io) {
   JsonWriter w;
   w.beginObject().key("robots").beginArray();
   for (const std::string& a : conformance::registeredAdapters()) w.value(a);
+  w.endArray().key("sensors").beginArray();
+  for (const std::string& a : conformance::registeredSensors()) w.value(a);
   w.endArray().key("profiles").beginArray();
   for (const conformance::Profile& p : conformance::profiles()) {
     w.beginObject()
@@ -60,6 +64,8 @@ int list(Io& io) {
         .value(p.name)
         .key("description")
         .value(p.description)
+        .key("needs_sensor")
+        .value(p.needs_sensor)
         .key("checks")
         .beginArray();
     for (const std::string& c : conformance::registeredChecks(p)) w.value(c);
@@ -75,6 +81,7 @@ int run(const Arguments& args, Io& io) {
   conformance::RunOptions options;
   options.adapters = names(args.value("robot").value_or(""));
   options.profiles = names(args.value("profile").value_or(""));
+  options.sensors = names(args.value("sensor").value_or(""));
   const Result<conformance::ConformanceReport> report = conformance::runConformance(options);
   if (!report.ok()) {
     const ErrorKind kind = report.error().kind();
@@ -102,16 +109,20 @@ int run(const Arguments& args, Io& io) {
 
 const Command kConformanceCommand = {
     "conformance",
-    "certify a robot adapter: run the conformance profiles, write the certificate",
-    "rlw conformance --robot NAME[,NAME...] [--profile NAME[,NAME...]] [--junit FILE] [--json FILE] | --list",
-    "Runs the conformance profiles (default: all) against the adapters this build certifies, each\n"
-    "check on a fresh robot, with googletest in a child of this process. Prints the JSON\n"
-    "certificate (suite, SDK and git versions, the adapters, every check with its verdict and its\n"
-    "figures against their thresholds) on standard output, or writes it to --json FILE; prints a\n"
-    "readable summary, one line per check and per figure, on standard error; writes JUnit XML to\n"
-    "--junit FILE. Exit code 0 when every check passed or was skipped, 1 when one failed, 2 for an\n"
-    "unknown robot or profile. --list prints {\"robots\":[...],\"profiles\":[{\"name\",\"description\",\n"
-    "\"checks\"}]}. Checks, figures and thresholds: docs/conformance.md.",
+    "certify robot (and sensor) adapters: run the conformance profiles, write the certificate",
+    "rlw conformance --robot NAME[,NAME...] [--sensor NAME[,NAME...]] [--profile NAME[,NAME...]]\n"
+    "                [--junit FILE] [--json FILE] | --list",
+    "Runs the conformance profiles against the adapters this build certifies, each check on a fresh\n"
+    "robot (or cell), with googletest in a child of this process. The robot profiles (Robot.Motion)\n"
+    "need --robot; the cell profiles (Cell.Sync) test a robot with a sensor on it and need --sensor\n"
+    "too. Default: every robot profile, and every cell profile when --sensor is given. Prints the\n"
+    "JSON certificate (suite, SDK and git versions, the robot and sensor adapters, every check with\n"
+    "its verdict and its figures against their thresholds) on standard output, or writes it to\n"
+    "--json FILE; prints a readable summary, one line per check and per figure, on standard error;\n"
+    "writes JUnit XML to --junit FILE. Exit code 0 when every check passed or was skipped, 1 when\n"
+    "one failed, 2 for an unknown robot, sensor or profile, or a cell profile without --sensor.\n"
+    "--list prints {\"robots\":[...],\"sensors\":[...],\"profiles\":[{\"name\",\"description\",\n"
+    "\"needs_sensor\",\"checks\"}]}. Checks, figures and thresholds: docs/conformance.md.",
     kOptions,
     run};
 

@@ -13,7 +13,8 @@ namespace rlw::cli {
 std::span<const Command* const> commands() {
   static const Command* const kAll[] = {&kKinFkCommand, &kKinIkCommand, &kSeamPointsCommand,
                                         &kSensorMeasureCommand, &kDemoCommand,
-                                        &kConformanceCommand, &kSimMotionCommand};
+                                        &kConformanceCommand, &kSimMotionCommand,
+                                        &kSimSyncCommand, &kSimSyncSweepCommand};
   return kAll;
 }
 

@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "json_writer.hpp"
+#include "svg_plot.hpp"
 #include "rlw/core/units.hpp"
 #include "rlw/emulator/emulated_cell.hpp"
 #include "rlw/emulator/motion_experiment.hpp"
@@ -22,6 +23,7 @@ constexpr OptionSpec kOptions[] = {
     {"scenario", true, "line or corner (thesis 6.4.4, figures 6.5 and 6.7)"},
     {"csv", true, "also write one row per 4 ms cycle to this file"},
     {"seed", true, "seed of the emulated cell: the encoders' noise (default 1)"},
+    {"svg", true, "also plot the desired linear and rotational tool speed over time to this SVG file"},
 };
 
 constexpr std::string_view kCsvHeader =
@@ -51,6 +53,27 @@ Status writeCsv(const std::string& path, const MotionExperiment& experiment, con
   return {};
 }
 
+// The desired linear and rotational tool speed against time (thesis fig. 6.6 and 6.8).
+Status writeSpeedPlot(const std::string& path, const MotionExperiment& experiment, const MotionRun& run) {
+  PlotSeries v{"linear speed (mm/s)", {}, {}, false};
+  PlotSeries w{"rotational speed (deg/s)", {}, {}, false};
+  const Nanoseconds t0 = run.samples.front().t_ns;
+  for (const JointSample& s : run.samples) {
+    const ToolMotion m = toolMotion(run.info.spec.geometry, experiment.tool, experiment.frame, s);
+    const double t = nsToSeconds(s.t_ns - t0);
+    v.x.push_back(t);
+    v.y.push_back(m.linear_velocity_mm_s.norm());
+    w.x.push_back(t);
+    w.y.push_back(radToDeg(m.angular_velocity_rad_s.norm()));
+  }
+  PlotSpec plot;
+  plot.title = fmt::format("rlw sim motion --scenario {}: desired tool speeds", toString(experiment.kind));
+  plot.x_label = "time (s)";
+  plot.y_label = "speed";
+  plot.series = {std::move(v), std::move(w)};
+  return writeSvg(path, plot);
+}
+
 int run(const Arguments& args, Io& io) {
   const auto name = args.value("scenario");
   if (!name) {
@@ -71,6 +94,12 @@ int run(const Arguments& args, Io& io) {
   if (!run.ok()) return reportError(io, kWords, run.error());
   if (const auto csv = args.value("csv")) {
     if (Status written = writeCsv(*csv, experiment, *run); !written.ok()) {
+      return reportError(io, kWords, written.error());
+    }
+  }
+
+  if (const auto svg = args.value("svg")) {
+    if (Status written = writeSpeedPlot(*svg, experiment, *run); !written.ok()) {
       return reportError(io, kWords, written.error());
     }
   }
@@ -99,7 +128,7 @@ int run(const Arguments& args, Io& io) {
 const Command kSimMotionCommand = {
     "sim motion",
     "the line and corner experiments of thesis 6.4.4 on the emulated robot",
-    "rlw sim motion --scenario line|corner [--csv FILE] [--seed N]",
+    "rlw sim motion --scenario line|corner [--csv FILE] [--svg FILE] [--seed N]",
     "Runs a setpoint-generator experiment of thesis 6.4.4 on the emulated RX90 carrying the laser\n"
     "tool (docs/emulator.md): moves to the first location, waits there at rest, then follows\n"
     "  line    locations at 0, 50, 150, 200, 300 mm; 50, 100, 25, 100 mm/s; 1 m/s^2\n"
@@ -120,7 +149,8 @@ const Command kSimMotionCommand = {
     "  t_s,q1_deg..q6_deg,qd1_degps..qd6_degps,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,v_mmps,w_degps,\n"
     "  qm1_deg..qm6_deg\n"
     "and one row per cycle: time since the start, desired joints and joint speeds, the desired tool\n"
-    "pose in the experiment's frame (X-Y-Z Euler), desired tool speeds, measured joints.",
+    "pose in the experiment's frame (X-Y-Z Euler), desired tool speeds, measured joints.\n"
+    "--svg plots v_mmps and w_degps against t_s (docs/motion.md shows the corner's).",
     kOptions,
     run};
 

@@ -1,5 +1,5 @@
 # conformance — the conformance suites (GUIDE, "Conformance"; docs/conformance.md): abstract
-# googletest suites parameterised by a robot factory, the runner and the certificate, in
+# googletest suites parameterised by a robot (or cell) factory, the runner and the certificate, in
 # rlw::conformance, which depends on the SDK and its interfaces only; and
 # rlw::conformance_adapters, the one registration file that names the adapters this build
 # certifies (the emulated cell).

@@ -1,6 +1,7 @@
 // conformance_command_test.cpp — `rlw conformance`: the emulator passes every check of
-// Robot.Motion; the certificate on standard output or in a file, the summary on standard error,
-// the JUnit XML; the listing; unknown names as usage errors.
+// Robot.Motion, and with its sensor every check of Cell.Sync; the certificate on standard output or
+// in a file, the summary on standard error, the JUnit XML; the listing; unknown names and a cell
+// profile without a sensor as usage errors.
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -27,7 +28,7 @@ TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
   const auto json = parseJson(o.out);
   const auto& f = json.fields();
   EXPECT_EQ(f.at("verdict").string_value(), "pass");
-  EXPECT_EQ(f.at("suite_version").string_value(), "0.1.0");
+  EXPECT_EQ(f.at("suite_version").string_value(), "0.2.0");
   EXPECT_FALSE(f.at("sdk_version").string_value().empty());
   EXPECT_FALSE(f.at("git_revision").string_value().empty());
   const auto& adapters = f.at("adapters").list_value().values();
@@ -71,14 +72,55 @@ TEST(Conformance, TheCertificateGoesToTheJsonFileInstead) {
   std::remove(path.c_str());
 }
 
-TEST(Conformance, ListsTheRobotsProfilesAndChecks) {
+TEST(Conformance, TheEmulatedCellPassesEveryCheckOfCellSync) {
+  const Outcome o =
+      runRlw({"conformance", "--robot", "emulator", "--sensor", "emulator", "--profile", "Cell.Sync"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto json = parseJson(o.out);
+  const auto& f = json.fields();
+  EXPECT_EQ(f.at("verdict").string_value(), "pass");
+  EXPECT_EQ(f.at("profiles").list_value().values(0).string_value(), "Cell.Sync");
+  const auto& sensor = f.at("sensors").list_value().values(0).struct_value().fields();
+  EXPECT_EQ(sensor.at("name").string_value(), "emulator");
+  EXPECT_FALSE(sensor.at("version").string_value().empty());
+  const auto& checks = f.at("checks").list_value().values();
+  ASSERT_EQ(checks.size(), 5);
+  EXPECT_EQ(number(f.at("passed")), 5.0);
+  bool found_delay = false;
+  for (const auto& c : checks) {
+    const auto& check = c.struct_value().fields();
+    EXPECT_EQ(check.at("verdict").string_value(), "pass") << check.at("id").string_value();
+    EXPECT_EQ(check.at("sensor").string_value(), "emulator");
+    EXPECT_EQ(check.at("robot").string_value(), "rx90");
+    for (const auto& figure : check.at("figures").list_value().values()) {
+      const auto& fig = figure.struct_value().fields();
+      if (fig.at("name").string_value() != "delay_error_ms") continue;
+      found_delay = true;
+      EXPECT_EQ(number(fig.at("threshold")), 0.1);
+      EXPECT_LE(number(fig.at("value")), 0.1);
+    }
+  }
+  EXPECT_TRUE(found_delay);
+  EXPECT_NE(o.err.find("PASS emulator/CellSync.FindsTheDelay/rx90_with_emulator"), std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("residual_max_um"), std::string::npos);
+  EXPECT_NE(o.err.find("5 checks: 5 passed, 0 failed, 0 skipped: PASS"), std::string::npos) << o.err;
+}
+
+TEST(Conformance, ListsTheRobotsSensorsProfilesAndChecks) {
   const Outcome o = runRlw({"conformance", "--list"});
   ASSERT_EQ(o.code, 0) << o.err;
   const auto json = parseJson(o.out);
   EXPECT_EQ(json.fields().at("robots").list_value().values(0).string_value(), "emulator");
+  EXPECT_EQ(json.fields().at("sensors").list_value().values(0).string_value(), "emulator");
   const auto& profile = json.fields().at("profiles").list_value().values(0).struct_value().fields();
   EXPECT_EQ(profile.at("name").string_value(), "Robot.Motion");
+  EXPECT_FALSE(profile.at("needs_sensor").bool_value());
   EXPECT_EQ(profile.at("checks").list_value().values_size(), 11);
+  const auto& cell = json.fields().at("profiles").list_value().values(1).struct_value().fields();
+  EXPECT_EQ(cell.at("name").string_value(), "Cell.Sync");
+  EXPECT_TRUE(cell.at("needs_sensor").bool_value());
+  EXPECT_EQ(cell.at("checks").list_value().values_size(), 5);
 }
 
 TEST(Conformance, UnknownNamesAreUsageErrorsListingWhatIsAllowed) {
@@ -89,8 +131,21 @@ TEST(Conformance, UnknownNamesAreUsageErrorsListingWhatIsAllowed) {
             "rlw conformance: not_found: unknown robot adapter 'acme'; this build certifies: emulator\n");
   const Outcome profile = runRlw({"conformance", "--robot", "emulator", "--profile", "Robot.Dance"});
   EXPECT_EQ(profile.code, 2);
-  EXPECT_EQ(profile.err,
-            "rlw conformance: not_found: unknown profile 'Robot.Dance'; profiles are: Robot.Motion\n");
+  EXPECT_EQ(
+      profile.err,
+      "rlw conformance: not_found: unknown profile 'Robot.Dance'; profiles are: Robot.Motion, Cell.Sync\n");
+  const Outcome sensor = runRlw({"conformance", "--robot", "emulator", "--sensor", "falldorf"});
+  EXPECT_EQ(sensor.code, 2);
+  EXPECT_EQ(
+      sensor.err,
+      "rlw conformance: not_found: unknown sensor adapter 'falldorf'; this build certifies: emulator\n");
+  const Outcome cell = runRlw({"conformance", "--robot", "emulator", "--profile", "Cell.Sync"});
+  EXPECT_EQ(cell.code, 2);
+  EXPECT_TRUE(cell.out.empty());
+  EXPECT_EQ(
+      cell.err,
+      "rlw conformance: invalid_argument: the profile Cell.Sync tests a robot with a sensor on it: choose a "
+      "sensor adapter too; this build certifies: emulator\n");
   const Outcome none = runRlw({"conformance"});
   EXPECT_EQ(none.code, 2);
   EXPECT_EQ(none.err,

@@ -25,6 +25,12 @@ proto::Certificate toProto(const ConformanceReport& report) {
     out->set_version(a.version);
     out->set_robot_model(a.robot_model);
   }
+  for (const SensorReport& sensor : report.sensors) {
+    proto::Sensor* out = c.add_sensors();
+    out->set_name(sensor.name);
+    out->set_reported_name(sensor.reported_name);
+    out->set_version(sensor.version);
+  }
   for (const std::string& p : report.profiles) c.add_profiles(p);
   for (const CheckReport& check : report.checks) {
     proto::Check* out = c.add_checks();
@@ -33,6 +39,7 @@ proto::Certificate toProto(const ConformanceReport& report) {
     out->set_name(check.name);
     out->set_adapter(check.adapter);
     out->set_robot(check.robot);
+    out->set_sensor(check.sensor);
     out->set_verdict(std::string(toString(check.verdict)));
     for (const Figure& f : check.figures) {
       proto::Figure* figure = out->add_figures();
@@ -59,10 +66,14 @@ ConformanceReport fromProto(const proto::Certificate& c) {
   for (const proto::Adapter& a : c.adapters()) {
     report.adapters.push_back({a.name(), a.robot(), a.reported_name(), a.version(), a.robot_model()});
   }
+  for (const proto::Sensor& sensor : c.sensors()) {
+    report.sensors.push_back({sensor.name(), sensor.reported_name(), sensor.version()});
+  }
   report.profiles.assign(c.profiles().begin(), c.profiles().end());
   for (const proto::Check& in : c.checks()) {
-    CheckReport check{
-        in.id(), in.profile(), in.name(), in.adapter(), in.robot(), verdictFromString(in.verdict()), {}, {}};
+    CheckReport check{in.id(),      in.profile(), in.name(),
+                      in.adapter(), in.robot(),   verdictFromString(in.verdict()),
+                      {},           {},           in.sensor()};
     for (const proto::Figure& f : in.figures()) {
       check.figures.push_back({f.name(), f.value(),
                                f.has_threshold() ? std::optional<double>(f.threshold()) : std::nullopt,

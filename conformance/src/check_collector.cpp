@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "rlw/conformance/cell_under_test.hpp"
 #include "rlw/conformance/figure_recorder.hpp"
 #include "rlw/conformance/profile.hpp"
 
@@ -26,6 +27,10 @@ void CheckCollector::OnTestEnd(const testing::TestInfo& test) {
   check.adapter = suite.substr(0, suite_slash);
   check.name = name.substr(0, name_slash);
   check.robot = name_slash == std::string::npos ? std::string() : name.substr(name_slash + 1);
+  if (const std::size_t with = check.robot.rfind(kCellNameSeparator); with != std::string::npos) {
+    check.sensor = check.robot.substr(with + kCellNameSeparator.size());
+    check.robot.erase(with);
+  }
   const std::string fixture = suite_slash == std::string::npos ? suite : suite.substr(suite_slash + 1);
   for (const Profile& p : profiles()) {
     if (p.suite == fixture) check.profile = p.name;
@@ -45,6 +50,10 @@ void CheckCollector::OnTestEnd(const testing::TestInfo& test) {
   if (const std::optional<AdapterReport> adapter = FigureRecorder::instance().adapter(checks_.back().id);
       adapter && std::find(adapters_.begin(), adapters_.end(), *adapter) == adapters_.end()) {
     adapters_.push_back(*adapter);
+  }
+  if (const std::optional<SensorReport> sensor = FigureRecorder::instance().sensor(checks_.back().id);
+      sensor && std::find(sensors_.begin(), sensors_.end(), *sensor) == sensors_.end()) {
+    sensors_.push_back(*sensor);
   }
 }
 

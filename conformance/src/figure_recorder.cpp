@@ -20,6 +20,11 @@ void FigureRecorder::recordAdapter(const std::string& test_id, const AdapterRepo
   adapters_[test_id] = adapter;
 }
 
+void FigureRecorder::recordSensor(const std::string& test_id, const SensorReport& sensor) {
+  const std::lock_guard lock(mutex_);
+  sensors_[test_id] = sensor;
+}
+
 std::vector<Figure> FigureRecorder::figures(const std::string& test_id) const {
   const std::lock_guard lock(mutex_);
   const auto it = figures_.find(test_id);
@@ -33,10 +38,18 @@ std::optional<AdapterReport> FigureRecorder::adapter(const std::string& test_id)
   return it->second;
 }
 
+std::optional<SensorReport> FigureRecorder::sensor(const std::string& test_id) const {
+  const std::lock_guard lock(mutex_);
+  const auto it = sensors_.find(test_id);
+  if (it == sensors_.end()) return std::nullopt;
+  return it->second;
+}
+
 void FigureRecorder::clear() {
   const std::lock_guard lock(mutex_);
   figures_.clear();
   adapters_.clear();
+  sensors_.clear();
 }
 
 std::string currentTestId() {

@@ -8,7 +8,12 @@ namespace {
 
 constexpr Profile kProfiles[] = {
     {"Robot.Motion", "RobotMotion",
-     "trajectory motion (thesis 6.3-6.4): continuity, descriptors, locations, stops, power, a silent host"},
+     "trajectory motion (thesis 6.3-6.4): continuity, descriptors, locations, stops, power, a silent host",
+     false},
+    {"Cell.Sync", "CellSync",
+     "robot-sensor synchronisation (thesis 6.5): the delay found, the synchronised residual, lost results, "
+     "free-running",
+     true},
 };
 
 }  // namespace

@@ -27,6 +27,9 @@ std::string reportSummary(const ConformanceReport& report) {
     out += fmt::format("adapter {} ({}): {} {}, robot {}\n", a.name, a.robot, a.reported_name, a.version,
                        a.robot_model);
   }
+  for (const SensorReport& sensor : report.sensors) {
+    out += fmt::format("sensor {}: {} {}\n", sensor.name, sensor.reported_name, sensor.version);
+  }
   for (const CheckReport& c : report.checks) {
     out += fmt::format("{} {}\n", label(c.verdict), c.id);
     for (const Figure& f : c.figures) {

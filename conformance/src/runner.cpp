@@ -11,11 +11,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "certificate_proto.hpp"
 #include "check_collector.hpp"
 #include "rlw/conformance/build_info.hpp"
+#include "rlw/conformance/cell_under_test.hpp"
 #include "rlw/conformance/figure_recorder.hpp"
 
 namespace rlw::conformance {
@@ -43,6 +45,24 @@ std::vector<RegisteredSuite> registeredSuites() {
     }
   }
   return out;
+}
+
+// The sensor of a cell suite's test: "DelayFound/rx90_with_emulator" → "emulator"; empty otherwise.
+std::string sensorOfTest(const std::string& test_name) {
+  const std::size_t with = test_name.rfind(kCellNameSeparator);
+  if (with == std::string::npos || test_name.find('/') > with) return {};
+  return test_name.substr(with + kCellNameSeparator.size());
+}
+
+// Whether the cell suite of `profile` is instantiated for robot adapter `adapter` with `sensor`.
+bool cellRegistered(const Profile& profile, const std::string& adapter, const std::string& sensor) {
+  for (const RegisteredSuite& s : registeredSuites()) {
+    if (s.profile->name != profile.name || s.adapter != adapter) continue;
+    for (int i = 0; i < s.suite->total_test_count(); ++i) {
+      if (sensorOfTest(s.suite->GetTestInfo(i)->name()) == sensor) return true;
+    }
+  }
+  return false;
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -85,6 +105,7 @@ bool writeAll(int fd, const std::string& bytes) {
   report.sdk_version = std::string(sdkVersion());
   report.git_revision = std::string(gitRevision());
   report.adapters = collector->adapters();
+  report.sensors = collector->sensors();
   report.profiles = profile_names;
   report.checks = collector->checks();
   const bool written = writeAll(fd, toProto(report).SerializeAsString());
@@ -151,6 +172,20 @@ std::vector<std::string> registeredAdapters() {
   return names;
 }
 
+std::vector<std::string> registeredSensors() {
+  std::vector<std::string> names;
+  for (const RegisteredSuite& s : registeredSuites()) {
+    if (!s.profile->needs_sensor) continue;
+    for (int i = 0; i < s.suite->total_test_count(); ++i) {
+      std::string sensor = sensorOfTest(s.suite->GetTestInfo(i)->name());
+      if (!sensor.empty()) names.push_back(std::move(sensor));
+    }
+  }
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
 std::vector<std::string> registeredChecks(const Profile& profile) {
   std::vector<std::string> checks;
   for (const RegisteredSuite& s : registeredSuites()) {
@@ -176,19 +211,52 @@ Result<ConformanceReport> runConformance(const RunOptions& options) {
                            joined(adapters));
     }
   }
+  const std::vector<std::string> sensors = registeredSensors();
+  for (const std::string& name : options.sensors) {
+    if (std::find(sensors.begin(), sensors.end(), name) == sensors.end()) {
+      return Error::format(ErrorKind::kNotFound, "unknown sensor adapter '{}'; this build certifies: {}",
+                           name, joined(sensors));
+    }
+  }
   std::vector<Profile> chosen;
-  if (options.profiles.empty()) chosen.assign(profiles().begin(), profiles().end());
+  if (options.profiles.empty()) {
+    for (const Profile& p : profiles()) {
+      if (!p.needs_sensor || !options.sensors.empty()) chosen.push_back(p);
+    }
+  }
   for (const std::string& name : options.profiles) {
     const Result<Profile> p = findProfile(name);
     if (!p.ok()) return p.error();
+    if (p->needs_sensor && options.sensors.empty()) {
+      return Error::format(
+          ErrorKind::kInvalidArgument,
+          "the profile {} tests a robot with a sensor on it: choose a sensor adapter too; this "
+          "build certifies: {}",
+          p->name, joined(sensors));
+    }
     chosen.push_back(*p);
   }
   std::string filter;
   std::vector<std::string> profile_names;
   for (const Profile& p : chosen) {
     profile_names.emplace_back(p.name);
-    for (const std::string& a : options.adapters)
-      filter += (filter.empty() ? "" : ":") + a + "/" + std::string(p.suite) + ".*";
+    for (const std::string& a : options.adapters) {
+      if (!p.needs_sensor) {
+        filter += (filter.empty() ? "" : ":") + a + "/" + std::string(p.suite) + ".*";
+        continue;
+      }
+      for (const std::string& sensor : options.sensors) {
+        if (!cellRegistered(p, a, sensor)) {
+          return Error::format(
+              ErrorKind::kNotFound,
+              "this build registers no cell of robot adapter '{}' with sensor adapter '{}' for "
+              "the profile {}",
+              a, sensor, p.name);
+        }
+        filter +=
+            fmt::format("{}{}/{}.*/*{}{}", filter.empty() ? "" : ":", a, p.suite, kCellNameSeparator, sensor);
+      }
+    }
   }
   return runForked(filter, profile_names);
 }

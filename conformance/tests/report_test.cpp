@@ -18,6 +18,7 @@ ConformanceReport sampleReport() {
   r.sdk_version = "0.1.0";
   r.git_revision = "unknown";
   r.adapters = {{"acme", "rx90", "acme-cs8", "2.1", "rx90"}};
+  r.sensors = {{"falldorf", "falldorf-s5a", "1.2"}};
   r.profiles = {"Robot.Motion"};
   r.checks = {
       {"acme/RobotMotion.PassesThroughEveryLocation/rx90",
@@ -27,7 +28,8 @@ ConformanceReport sampleReport() {
        "rx90",
        Verdict::kPass,
        {Figure{"max_location_miss_um", 0.04, 1.0, "corner, location 3 of 6"}},
-       {}},
+       {},
+       ""},
       {"acme/RobotMotion.StopDecelerates/rx90",
        "Robot.Motion",
        "StopDecelerates",
@@ -35,7 +37,8 @@ ConformanceReport sampleReport() {
        "rx90",
        Verdict::kFail,
        {Figure{"stop_time_s", 0.3, 0.11, "stop-line"}, Figure{"info_only", 7.0, std::nullopt, ""}},
-       {"stop_time_s 0.3 exceeds 0.11 (stop-line) & <more>"}},
+       {"stop_time_s 0.3 exceeds 0.11 (stop-line) & <more>"},
+       ""},
       {"acme/RobotMotion.EmergencyStopDecelerates/rx90",
        "Robot.Motion",
        "EmergencyStopDecelerates",
@@ -43,7 +46,8 @@ ConformanceReport sampleReport() {
        "rx90",
        Verdict::kSkip,
        {},
-       {"no hook"}},
+       {"no hook"},
+       ""},
   };
   return r;
 }
@@ -59,8 +63,12 @@ TEST(CertificateJson, EveryFigureWithItsThresholdAndVerdict) {
   EXPECT_EQ(f.at("skipped").number_value(), 1.0);
   EXPECT_EQ(f.at("adapters").list_value().values(0).struct_value().fields().at("version").string_value(),
             "2.1");
+  const auto& sensor = f.at("sensors").list_value().values(0).struct_value().fields();
+  EXPECT_EQ(sensor.at("name").string_value(), "falldorf");
+  EXPECT_EQ(sensor.at("version").string_value(), "1.2");
   const auto& checks = f.at("checks").list_value().values();
   ASSERT_EQ(checks.size(), 3);
+  EXPECT_EQ(checks[0].struct_value().fields().at("sensor").string_value(), "");
   const auto& stop = checks[1].struct_value().fields();
   EXPECT_EQ(stop.at("verdict").string_value(), "fail");
   const auto& figures = stop.at("figures").list_value().values();
@@ -86,6 +94,7 @@ TEST(ReportSummary, AVerdictPerCheckAndEveryFigureAgainstItsThreshold) {
   EXPECT_NE(text.find("FAIL acme/RobotMotion.StopDecelerates/rx90"), std::string::npos);
   EXPECT_NE(text.find("SKIP acme/RobotMotion.EmergencyStopDecelerates/rx90"), std::string::npos);
   EXPECT_NE(text.find("stop_time_s"), std::string::npos);
+  EXPECT_NE(text.find("sensor falldorf: falldorf-s5a 1.2\n"), std::string::npos) << text;
   EXPECT_NE(text.find("3 checks: 1 passed, 1 failed, 1 skipped: FAIL"), std::string::npos);
 }
 
@@ -105,7 +114,8 @@ TEST(Runner, RefusesUnknownNamesAndListsTheAllowedOnes) {
             "unknown robot adapter 'nosuch'; this build certifies: emulator, faulty");
   const Result<ConformanceReport> profile = runConformance({{"emulator"}, {"Robot.Nothing"}});
   ASSERT_FALSE(profile.ok());
-  EXPECT_EQ(profile.error().message(), "unknown profile 'Robot.Nothing'; profiles are: Robot.Motion");
+  EXPECT_EQ(profile.error().message(),
+            "unknown profile 'Robot.Nothing'; profiles are: Robot.Motion, Cell.Sync");
   EXPECT_EQ(runConformance({}).error().kind(), ErrorKind::kInvalidArgument);
 }
 

@@ -32,6 +32,7 @@ EmulatedCell::EmulatedCell(const EmulatedCellConfig& config, const SimulatedCloc
       clock_(clock),
       robot_(new EmulatedRobot(*this, config, std::move(motion))),
       laser_(new EmulatedLaser(*this, config.door_closed, config.weld_record_capacity)),
+      sensor_(new EmulatedSensor(*this, config, actual_)),
       door_closed_(config.door_closed) {}
 
 EmulatedCell::~EmulatedCell() = default;
@@ -41,14 +42,18 @@ void EmulatedCell::catchUp() noexcept {
 }
 
 void EmulatedCell::step() noexcept {
-  const Nanoseconds t_end_ns = clock_.now() + clock_.cycleNs();
+  const Nanoseconds t_start_ns = clock_.now();
+  const Nanoseconds t_end_ns = t_start_ns + clock_.cycleNs();
+  const EmulatedSensor::LinkState at_start{robot_->linkJoints(), robot_->linkVelocities()};
   const Setpoint setpoint = robot_->step(t_end_ns);
   clock_.advance();
   laser_->applyEquipment(setpoint.equipment, setpoint.moving);
   if (laser_->firing()) {
-    const Pose T_B_L = actual_.dgm(robot_->trueJoints()) * config_.T_N_L;
+    const Pose T_B_L = actual_.dgm(robot_->linkJoints()) * config_.T_N_L;
     laser_->record(t_end_ns, T_B_L.position(), -T_B_L.transformVector(Eigen::Vector3d::UnitZ()));
   }
+  const EmulatedSensor::LinkState at_end{robot_->linkJoints(), robot_->linkVelocities()};
+  sensor_->step(t_start_ns, t_end_ns, at_start, at_end, robot_->cycleTriggers());
 }
 
 Nanoseconds EmulatedCell::now() {
@@ -108,7 +113,17 @@ void EmulatedCell::clearWeldRecord() {
 
 Pose EmulatedCell::actualToolPose(const Pose& T_N_T) {
   catchUp();
-  return actual_.dgm(robot_->trueJoints()) * T_N_T;
+  return actual_.dgm(robot_->linkJoints()) * T_N_T;
+}
+
+std::span<const AcquisitionTruth> EmulatedCell::acquisitions() {
+  catchUp();
+  return sensor_->acquisitions();
+}
+
+void EmulatedCell::clearAcquisitions() {
+  catchUp();
+  sensor_->clearAcquisitions();
 }
 
 }  // namespace rlw

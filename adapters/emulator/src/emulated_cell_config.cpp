@@ -3,8 +3,19 @@
 #include "rlw/emulator/emulated_cell_config.hpp"
 
 #include <cmath>
+#include <utility>
+
+#include "rlw/core/units.hpp"
+#include "rlw/seam/standard_seam.hpp"
 
 namespace rlw {
+
+std::vector<SeamModel> defaultSeams() {
+  Result<SeamModel> line = makeStandardSeam(StandardSeam::kLine, StandardSeamParameters{});
+  std::vector<SeamModel> seams;
+  if (line.ok()) seams.push_back(std::move(*line));
+  return seams;
+}
 
 Status EmulatedCellConfig::validate() const noexcept {
   if (Status s = robot.validate(); !s.ok()) return s;
@@ -32,6 +43,24 @@ Status EmulatedCellConfig::validate() const noexcept {
     return Error::format(ErrorKind::kInvalidArgument, "encoder resolution {} rad must be positive and finite",
                          encoder_resolution_rad);
   }
+  if (elasticity.enabled) {
+    if (Status s = elasticity.validate(); !s.ok()) return s;
+    // The link is integrated in the joint controller's RK4 steps: keep ω_n h small for accuracy.
+    constexpr double kMaxOmegaStep = 0.5;
+    const double step_s = nsToSeconds(motion.cycle_ns) / joint_controller.substeps;
+    const double max_hz = kMaxOmegaStep / (2.0 * kPi * step_s);
+    if (elasticity.natural_frequency_hz > max_hz) {
+      return Error::format(ErrorKind::kInvalidArgument,
+                           "joint elasticity natural_frequency_hz {} is too stiff for the joint controller's "
+                           "RK4 step of {} ms: at most {:.1f} Hz; raise joint_controller.substeps",
+                           elasticity.natural_frequency_hz, step_s * 1e3, max_hz);
+    }
+  }
+  if (!T_N_S.position().allFinite() || !T_N_S.orientation().coeffs().allFinite() ||
+      !T_N_L.position().allFinite() || !T_N_L.orientation().coeffs().allFinite()) {
+    return Error(ErrorKind::kInvalidArgument, "the tools T_N_L and T_N_S must be finite poses");
+  }
+  if (Status s = sensor.validate(); !s.ok()) return s;
   if (sample_capacity == 0 || trigger_capacity == 0) {
     return Error::format(ErrorKind::kInvalidArgument,
                          "stream capacities (joint samples {}, trigger events {}) must be positive",

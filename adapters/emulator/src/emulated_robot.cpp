@@ -21,12 +21,14 @@ EmulatedRobot::EmulatedRobot(EmulatedCell& cell, const EmulatedCellConfig& confi
       trajectory_capacity_(config.motion.trajectory_capacity),
       encoder_resolution_rad_(config.encoder_resolution_rad),
       motion_(std::move(motion)),
-      servo_(config.joint_controller, config.motion.cycle_ns, config.q_initial_rad),
+      servo_(config.joint_controller, config.elasticity, config.motion.cycle_ns, config.q_initial_rad),
       noise_(config.seed),
       q_measured_rad_(config.q_initial_rad),
       qd_measured_rad_s_(JointVector::Zero()),
       samples_(std::make_unique<FixedRing<JointSample>>(config.sample_capacity)),
       triggers_(std::make_unique<FixedRing<TriggerEvent>>(config.trigger_capacity)) {
+  cycle_triggers_.reserve(
+      static_cast<std::size_t>(std::ceil(kMaxTriggerRateHz * nsToSeconds(config.motion.cycle_ns))) + 2);
   measure();
   qd_measured_rad_s_.setZero();
   JointSample first;
@@ -72,9 +74,13 @@ void EmulatedRobot::measure() noexcept {
 }
 
 void EmulatedRobot::emitTriggers(Nanoseconds t_end_ns) noexcept {
+  cycle_triggers_.clear();
   if (!schedule_.enabled) return;
   while (next_trigger_ns_ < t_end_ns) {
-    triggers_->push({next_trigger_index_++, next_trigger_ns_});
+    const TriggerEvent event{next_trigger_index_++, next_trigger_ns_};
+    triggers_->push(event);
+    // Never more than the reserve (the schedule is at most kMaxTriggerRateHz): no allocation.
+    if (cycle_triggers_.size() < cycle_triggers_.capacity()) cycle_triggers_.push_back(event);
     ++schedule_count_;
     next_trigger_ns_ =
         schedule_start_ns_ + std::llround(static_cast<double>(schedule_count_) * 1e9 / schedule_.rate_hz);
@@ -91,7 +97,7 @@ void EmulatedRobot::finishPowerDown() noexcept {
     powered_ = false;
     power_down_pending_ = false;
     power_down_wait_cycles_ = 0;
-    servo_.hold();
+    servo_.brake();
   }
 }
 
@@ -207,6 +213,12 @@ Status EmulatedRobot::startTrajectory(const Tool& tool, const Frame& frame,
 Status EmulatedRobot::appendTrajectory(std::span<const PathPoint> points) {
   cell_->catchUp();
   return motion_->appendTrajectory(points);
+}
+
+Status EmulatedRobot::oscillate(const Tool& tool, const Frame& frame, const OscillationMove& move) {
+  cell_->catchUp();
+  if (Status ready = readyToMove(); !ready.ok()) return ready;
+  return motion_->oscillate(tool, frame, move);
 }
 
 Status EmulatedRobot::stop() {

@@ -1,5 +1,6 @@
 // cell_test_support.hpp — helpers of the emulated cell's tests: making a cell, draining its
-// streams, waiting for the robot to rest, comparing streams bit for bit.
+// streams, waiting for the robot to rest, comparing streams bit for bit, putting the sensor over
+// the seam.
 #pragma once
 
 #include <memory>
@@ -8,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "rlw/emulator/emulated_cell.hpp"
+#include "rlw/job/reference_tools.hpp"
+#include "rlw/seam/standard_seam.hpp"
 
 namespace rlw::test {
 
@@ -40,6 +43,18 @@ inline std::vector<TriggerEvent> drainTriggers(IRobot& robot) {
     EXPECT_TRUE(n.ok());
     if (!n.ok() || *n == 0) return all;
     all.insert(all.end(), batch.begin(), batch.begin() + static_cast<std::ptrdiff_t>(*n));
+  }
+}
+
+/// Every result the sensor holds, oldest first.
+inline std::vector<SensorResult> drainResults(ISensor& sensor) {
+  std::vector<SensorResult> all;
+  std::vector<SensorResult> batch(100);
+  for (;;) {
+    const Result<std::size_t> n = sensor.drainResults(batch);
+    EXPECT_TRUE(n.ok());
+    if (!n.ok() || *n == 0) return all;
+    for (std::size_t i = 0; i < *n; ++i) all.push_back(std::move(batch[i]));
   }
 }
 
@@ -77,6 +92,20 @@ inline void expectSameStreams(const std::vector<JointSample>& a, const std::vect
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_TRUE(sameSamples(a[i], b[i])) << "samples differ at cycle " << a[i].cycle;
   }
+}
+
+/// The sensor tool of the default cell, and the frame H of the default line seam (x_H along it).
+inline Tool sensorTool() { return {"sensor", referenceSensorTool()}; }
+inline Frame seamFrame() { return {"H", kDefaultStandardSeamT_B_H}; }
+
+/// Powers the arm and moves the sensor frame S onto the line seam, `x_mm` along it, aligned with
+/// it (x_S along the seam, z_S along the normal), then waits until the arm has settled.
+inline void moveSensorOverSeam(EmulatedCell& cell, double x_mm = 100.0, double y_mm = 0.0) {
+  ASSERT_TRUE(cell.robot().enablePower().ok());
+  ASSERT_TRUE(
+      cell.robot().moveJ(Pose::translation(x_mm, y_mm, 0.0), sensorTool(), seamFrame(), JointMotion{}).ok());
+  waitForRest(cell);
+  ASSERT_TRUE(cell.sleepFor(500'000'000).ok());  // the servo and the elastic links settle
 }
 
 /// A joint target a few tens of degrees from the default start, well inside the limits.

@@ -78,6 +78,13 @@ Result<DelayEstimate> estimateDelay(std::span<const TimedValue> robot, std::span
     }
     out.mse.emplace_back(delay, sum / static_cast<double>(ts.size()));  // eq. 6.29
   }
+  if (out.mse.size() < 5) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "the delay search [{:.1f}, {:.1f}] ms in steps of {:.2f} ms has {} values; the parabola "
+                         "needs at least 5",
+                         nsToMilliseconds(search.min_ns), nsToMilliseconds(search.max_ns),
+                         nsToMilliseconds(search.step_ns), out.mse.size());
+  }
   const auto best = std::min_element(out.mse.begin(), out.mse.end(),
                                      [](const auto& a, const auto& b) { return a.second < b.second; });
   const std::ptrdiff_t m = best - out.mse.begin();

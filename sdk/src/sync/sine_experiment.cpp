@@ -50,7 +50,10 @@ Result<SineExperimentRecord> runSineExperiment(IRobot& robot, ISensor& sensor, I
   schedule.enabled = triggered;
   schedule.rate_hz = settings.trigger_rate_hz;
   if (const Status s = robot.setTriggerSchedule(schedule); !s) return s.error();
-  if (const Status s = sensor.start(settings.sensor_mode); !s) return s.error();
+  if (const Status s = sensor.start(settings.sensor_mode); !s) {
+    (void)robot.setTriggerSchedule(TriggerSchedule{});  // the triggers go off again: the cell as it was
+    return s.error();
+  }
   // From here on, leave the cell as it was on every path.
   const auto finish = [&](Status outcome) -> Result<SineExperimentRecord> {
     const Status triggers_off = robot.setTriggerSchedule(TriggerSchedule{});
@@ -124,7 +127,9 @@ Result<SineExperimentAnalysis> analyseSineExperiment(const SineExperimentRecord&
   // Synchronise every result with the estimate; the seam points' spread across the seam is the
   // residual.
   SynchroniserConfig config;
-  config.delay_ns = out.delay.delay_ns;
+  // Free-running, ΔT is the offset from arrival to image and negative (the image comes first),
+  // which the synchroniser does not take: it goes into the stand-in trigger times instead.
+  config.delay_ns = triggered ? out.delay.delay_ns : 0;
   config.joint_capacity = record.joints.size() + 2;
   config.trigger_capacity = std::max<std::size_t>(record.triggers.size(), record.results.size()) + 2;
   config.pending_capacity = record.results.size() + 1;
@@ -135,9 +140,9 @@ Result<SineExperimentAnalysis> analyseSineExperiment(const SineExperimentRecord&
     for (const TriggerEvent& t : record.triggers) sync->addTrigger(t);
     for (const SensorResult& r : record.results) sync->addResult(r);
   } else {
-    // Without triggers, the arrival time stands in for the trigger time.
+    // Without triggers, the arrival time moved by ΔT stands in for the trigger time: t_S = t_recv + ΔT.
     for (const SensorResult& r : record.results) {
-      sync->addTrigger({r.trigger_index, r.t_received_ns});
+      sync->addTrigger({r.trigger_index, r.t_received_ns + out.delay.delay_ns});
       sync->addResult(r);
     }
   }

@@ -151,6 +151,27 @@ TEST(Synchroniser, WaitsForTheJointStreamAndDropsByReason) {
   EXPECT_EQ(sync.placedCount(), 1U);
 }
 
+TEST(Synchroniser, ASkippedTriggerIsCountedAndDoesNotUseItsTrigger) {
+  Fixture f;
+  Synchroniser sync = f.synchroniser();
+  for (std::uint64_t k = 0; k < 50; ++k) sync.addJointSample(f.sample(k));
+  sync.addTrigger({4, 20'000'000});
+  SensorResult skipped;  // the sensor was busy: no image
+  skipped.trigger_index = 4;
+  skipped.skipped = true;
+  sync.addResult(skipped);
+  std::vector<SeamObservation> out(4);
+  EXPECT_EQ(sync.placeReady(out), 0U);
+  EXPECT_EQ(sync.waiting(), 0U);
+  EXPECT_EQ(sync.droppedCount(SyncDropReason::kSkipped), 1U);
+  EXPECT_EQ(sync.droppedTotal(), 1U);
+  EXPECT_EQ(toString(SyncDropReason::kSkipped), "skipped");
+  // The trigger was not taken by the skipped result: a real result for it is still placed.
+  sync.addResult(f.resultFor(4, 20'000'000, 4'900'000));
+  ASSERT_EQ(sync.placeReady(out), 1U);
+  EXPECT_EQ(out[0].trigger_index, 4U);
+}
+
 TEST(Synchroniser, AFullQueueDropsTheOldestWaitingResult) {
   Fixture f;
   SynchroniserConfig c;

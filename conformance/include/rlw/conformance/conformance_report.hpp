@@ -1,6 +1,7 @@
 // rlw/conformance/conformance_report.hpp — ConformanceReport: the outcome of a conformance run, the
 // content of the certificate (GUIDE, "Conformance": suite version, SDK version, adapter name and
-// version, git revision, each measured figure). Plain values that map one to one onto
+// version, git revision, each measured figure), for robots and, in the cell profiles, the sensors
+// on them. Plain values that map one to one onto
 // conformance/proto/rlw/conformance/certificate.proto.
 #pragma once
 
@@ -29,7 +30,16 @@ struct AdapterReport {
   friend bool operator==(const AdapterReport&, const AdapterReport&) = default;
 };
 
-/// One test of an abstract suite against one robot.
+/// A sensor adapter as its sensor reported itself (ISensor::info()), in the cell profiles.
+struct SensorReport {
+  std::string name;           ///< the sensor adapter's name in the test names: "emulator"
+  std::string reported_name;  ///< SensorInfo::adapter_name
+  std::string version;        ///< SensorInfo::adapter_version
+
+  friend bool operator==(const SensorReport&, const SensorReport&) = default;
+};
+
+/// One test of an abstract suite against one robot (and, in a cell profile, one sensor).
 struct CheckReport {
   std::string id;       ///< "emulator/RobotMotion.PassesThroughEveryLocation/rx90"
   std::string profile;  ///< "Robot.Motion"
@@ -39,6 +49,7 @@ struct CheckReport {
   Verdict verdict = Verdict::kFail;
   std::vector<Figure> figures;
   std::vector<std::string> messages;  ///< why it failed, or why it was skipped
+  std::string sensor;  ///< the sensor adapter of a cell profile: "emulator"; empty otherwise
 };
 
 struct ConformanceReport {
@@ -46,6 +57,7 @@ struct ConformanceReport {
   std::string sdk_version;
   std::string git_revision;  ///< or "unknown"
   std::vector<AdapterReport> adapters;
+  std::vector<SensorReport> sensors;
   std::vector<std::string> profiles;
   std::vector<CheckReport> checks;
 

@@ -1,6 +1,7 @@
 // rlw/conformance/profile.hpp — Profile: a named group of conformance checks, one abstract
 // googletest suite (GUIDE, "Conformance": Robot.Motion, Robot.Streaming, Sensor.LaserLine, ...).
-// A profile selects its tests by the gtest filter "<adapter>/<suite>.*".
+// A profile selects its tests by the gtest filter "<adapter>/<suite>.*"; a cell profile, which tests
+// a robot with a sensor on it, by "<robot adapter>/<suite>.*/*_with_<sensor adapter>".
 #pragma once
 
 #include <span>
@@ -14,6 +15,8 @@ struct Profile {
   std::string_view name;         ///< "Robot.Motion"
   std::string_view suite;        ///< the googletest fixture: "RobotMotion"
   std::string_view description;  ///< one line
+  /// A cell profile: it needs a sensor adapter besides the robot.
+  bool needs_sensor = false;
 };
 
 /// The profiles this SDK has, in the order they run.

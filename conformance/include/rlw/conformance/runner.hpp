@@ -19,21 +19,29 @@
 namespace rlw::conformance {
 
 struct RunOptions {
-  /// Adapter names; at least one.
+  /// Robot adapter names; at least one.
   std::vector<std::string> adapters;
-  /// Profile names; empty: every profile.
+  /// Profile names; empty: every robot profile, and every cell profile when sensors are named.
   std::vector<std::string> profiles;
+  /// Sensor adapter names, for the cell profiles (Cell.Sync): each cell profile runs for every
+  /// robot adapter with every sensor adapter.
+  std::vector<std::string> sensors = {};
 };
 
-/// The adapters the suites of this binary are instantiated for, sorted.
+/// The robot adapters the suites of this binary are instantiated for, sorted.
 std::vector<std::string> registeredAdapters();
+
+/// The sensor adapters of the cells the cell suites of this binary are instantiated for, sorted.
+std::vector<std::string> registeredSensors();
 
 /// The checks of a profile (test names without the robot's name), in the order they run.
 std::vector<std::string> registeredChecks(const Profile& profile);
 
-/// Runs the checks and reports them. kNotFound for an unknown adapter or profile (the message lists
-/// the names allowed), kInvalidArgument without an adapter, kInternal when the run itself failed
-/// (the child process crashed: its stderr says where).
+/// Runs the checks and reports them. kNotFound for an unknown adapter or profile, or a robot and
+/// sensor adapter that make no registered cell (the message lists the names allowed);
+/// kInvalidArgument without a robot adapter, or for a cell profile chosen without a sensor
+/// adapter; kInternal when the run itself failed (the child process crashed: its stderr says
+/// where).
 Result<ConformanceReport> runConformance(const RunOptions& options);
 
 }  // namespace rlw::conformance

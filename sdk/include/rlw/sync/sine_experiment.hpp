@@ -7,7 +7,8 @@
 // joints (nominal DGM, eq. 3.29); y^S(t_i^T) = −s_y of result i, stamped with its trigger's time
 // (a sensor displaced by +d sees the seam at s_y − d). In free-running mode there are no triggers:
 // the results are stamped with their arrival time instead — what a host without synchronisation
-// would do — and the residual shows what that costs.
+// would do — and the residual shows what that costs. The image precedes its arrival, so the ΔT
+// found is then negative: give the search a negative range (e.g. [−30, 10] ms).
 //
 // The residual: every onsheet result is synchronised with the estimated ΔT (Synchroniser, eq.
 // 6.26–6.27, 6.1); on a straight seam at rest the synchronised seam points should coincide, so

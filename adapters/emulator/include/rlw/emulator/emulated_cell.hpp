@@ -2,16 +2,19 @@
 // reference every adapter is measured against (GUIDE, "The emulated cell"; thesis 2.3, 3.5.4).
 //
 // It owns the cell's parts and steps them together, one 4 ms controller cycle at a time, on its
-// SimulatedClock: the robot (EmulatedRobot: setpoint generator, joint controller, encoders, streams),
-// then the laser (EmulatedLaser: the equipment of the cycle's setpoint, the interlocks, the weld
-// record of the actual focal point). The controller uses the nominal model; the actual model of the
-// config (ActualRobotModel) turns the joints the arm really has into the poses of its tools in the
-// scene: T_B_T^a = DGM^a(q) · T_N_T. The cell is the IClock of its parts.
+// SimulatedClock: the robot (EmulatedRobot: setpoint generator, joint controller and elastic links,
+// encoders, streams), then the laser (EmulatedLaser: the equipment of the cycle's setpoint, the
+// interlocks, the weld record of the actual focal point), then the sensor (EmulatedSensor: the
+// cycle's triggers, the images whose acquisition time t_S fell in the cycle, the result packets that
+// arrived by its end). The controller uses the nominal model; the actual model of the config
+// (ActualRobotModel) turns the link angles the arm really has into the poses of its tools in the
+// scene: T_B_T^a = DGM^a(q_l) · T_N_T. The cell is the IClock of its parts.
 //
-// The test hooks (emergency stop, door, weld record, actual tool poses) are on the cell, not on the
-// interfaces: they stand for the world around the controller. Every call, hooks included, first
-// catches the simulation up to the wall clock (a no-op at time_scale 0). Given the same calls at the
-// same simulated times and the same seed, every number is the same, at every time_scale.
+// The test hooks (emergency stop, door, weld record, actual tool poses, the truth of every sensor
+// image) are on the cell, not on the interfaces: they stand for the world around the controller.
+// Every call, hooks included, first catches the simulation up to the wall clock (a no-op at
+// time_scale 0). Given the same calls at the same simulated times and the same seed, every number
+// is the same, at every time_scale.
 #pragma once
 
 #include <cstddef>
@@ -19,9 +22,11 @@
 #include <span>
 
 #include "rlw/core/result.hpp"
+#include "rlw/emulator/acquisition_truth.hpp"
 #include "rlw/emulator/emulated_cell_config.hpp"
 #include "rlw/emulator/emulated_laser.hpp"
 #include "rlw/emulator/emulated_robot.hpp"
+#include "rlw/emulator/emulated_sensor.hpp"
 #include "rlw/emulator/simulated_clock.hpp"
 #include "rlw/emulator/wall_clock.hpp"
 #include "rlw/emulator/weld_sample.hpp"
@@ -43,6 +48,7 @@ class EmulatedCell final : public IClock {
 
   EmulatedRobot& robot() noexcept { return *robot_; }
   EmulatedLaser& laser() noexcept { return *laser_; }
+  EmulatedSensor& sensor() noexcept { return *sensor_; }
   const EmulatedCellConfig& config() const noexcept { return config_; }
   const ActualRobotModel& actualModel() const noexcept { return actual_; }
 
@@ -66,13 +72,18 @@ class EmulatedCell final : public IClock {
   /// Weld samples not recorded because the record was full (config.weld_record_capacity).
   std::size_t weldSamplesDropped();
   void clearWeldRecord();
-  /// T_B_T^a: where a tool T_N_T really is, in B: the actual model's DGM of the joints the arm
-  /// really has (before the encoders' noise), times T_N_T.
+  /// T_B_T^a: where a tool T_N_T really is, in B: the actual model's DGM of the link angles the
+  /// arm really has (not what the encoders measure), times T_N_T.
   Pose actualToolPose(const Pose& T_N_T);
+  /// The truth of the sensor's last config.sensor.truth_capacity images (AcquisitionTruth), oldest
+  /// first; the span stays valid until the next call into the cell.
+  std::span<const AcquisitionTruth> acquisitions();
+  void clearAcquisitions();
 
  private:
   friend class EmulatedRobot;
   friend class EmulatedLaser;
+  friend class EmulatedSensor;
   EmulatedCell(const EmulatedCellConfig& config, const SimulatedClock& clock,
                std::unique_ptr<MotionController> motion);
 
@@ -86,6 +97,7 @@ class EmulatedCell final : public IClock {
   SimulatedClock clock_;
   std::unique_ptr<EmulatedRobot> robot_;
   std::unique_ptr<EmulatedLaser> laser_;
+  std::unique_ptr<EmulatedSensor> sensor_;
   bool door_closed_;
   bool emergency_stop_ = false;
 };

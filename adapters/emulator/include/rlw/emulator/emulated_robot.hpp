@@ -5,20 +5,21 @@
 // Each 4 ms controller cycle:
 //   1. the setpoint generator (rlw::MotionController::cycle()) gives the joint setpoint q_d, q̇_d
 //      for the end of the cycle, and the equipment state;
-//   2. with power, the joint controller (JointController) moves the arm towards it; without, the
-//      brakes hold the arm;
-//   3. the encoders measure the joints: the true position plus seeded noise of ± one encoder step,
-//      quantised to the step; the measured velocity is their difference over the cycle;
+//   2. with power, the joint controller (JointController) moves the motors towards it; without,
+//      the brakes hold them; the elastic links follow the motors (JointElasticityConfig);
+//   3. the encoders measure the motor angles: the true position plus seeded noise of ± one encoder
+//      step, quantised to the step; the measured velocity is their difference over the cycle;
 //   4. a JointSample (t, cycle, q_d, q̇_d, q_m, q̇_m) enters the joint stream, a fixed-capacity ring
 //      that drops (and counts) its oldest sample when full: every cycle, moving or not;
 //   5. the trigger events due in the cycle enter their stream, stamped with their exact controller
 //      times: phase and rate of the TriggerSchedule, independent of the cycle (thesis 6.5.1); the
-//      emulated controller sends at most kMaxTriggerRateHz.
-// Power: motion is refused without it (kRefused). disablePower while moving stops on the emergency
-// ramp (StopReason kPowerLost); the emergency stop (EmulatedCell::pressEmergencyStop) stops on the
-// emergency ramp too (kEmergencyStop). In both cases the power drops once the generator is at rest
-// and the arm has settled (every joint within one encoder step of its setpoint), at most one second
-// later; enablePower is refused while the emergency stop is engaged.
+//      emulated controller sends at most kMaxTriggerRateHz. The cell hands them to its sensor too.
+// Power: motion (oscillate included) is refused without it (kRefused). disablePower while moving
+// stops on the emergency ramp (StopReason kPowerLost); the emergency stop
+// (EmulatedCell::pressEmergencyStop) stops on the emergency ramp too (kEmergencyStop). In both
+// cases the power drops once the generator is at rest and the arm has settled (every joint within
+// one encoder step of its setpoint), at most one second later; enablePower is refused while the
+// emergency stop is engaged.
 // Every call first catches the cell's simulation up to the wall clock (SimulatedClock). A call that
 // fails changes nothing. Not thread-safe: one host thread drives a cell.
 #pragma once
@@ -26,6 +27,7 @@
 #include <cstddef>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "rlw/core/random.hpp"
 #include "rlw/emulator/emulated_cell_config.hpp"
@@ -61,6 +63,9 @@ class EmulatedRobot final : public IRobot {
                const MotionDescriptor& motion) override;
   Status startTrajectory(const Tool& tool, const Frame& frame, std::span<const PathPoint> points) override;
   Status appendTrajectory(std::span<const PathPoint> points) override;
+  /// The sine motion of thesis 6.5.2 (MotionController::oscillate), refused like every motion
+  /// without power or with the emergency stop engaged.
+  Status oscillate(const Tool& tool, const Frame& frame, const OscillationMove& move) override;
   Status stop() override;
   Result<std::size_t> drainJointSamples(std::span<JointSample> out) override;
   Status setTriggerSchedule(const TriggerSchedule& schedule) override;
@@ -76,8 +81,12 @@ class EmulatedRobot final : public IRobot {
   Setpoint step(Nanoseconds t_end_ns) noexcept;
   void pressEmergencyStop() noexcept;
   void releaseEmergencyStop() noexcept;
-  /// The joints the arm really has (what the actual model turns into tool poses).
-  const JointVector& trueJoints() const noexcept { return servo_.position(); }
+  /// The link angles the arm really has (what the actual model turns into tool poses), and their
+  /// velocities.
+  const JointVector& linkJoints() const noexcept { return servo_.linkPosition(); }
+  const JointVector& linkVelocities() const noexcept { return servo_.linkVelocity(); }
+  /// The triggers sent in the last cycle, in order.
+  std::span<const TriggerEvent> cycleTriggers() const noexcept { return cycle_triggers_; }
 
   /// kRefused unless a motion may start: power on, no emergency stop, no power-down under way.
   Status readyToMove() const noexcept;
@@ -109,6 +118,7 @@ class EmulatedRobot final : public IRobot {
   Nanoseconds schedule_start_ns_ = 0;
   std::uint64_t schedule_count_ = 0;  ///< triggers sent under the current schedule
   Nanoseconds next_trigger_ns_ = 0;
+  std::vector<TriggerEvent> cycle_triggers_;  ///< reserved for a cycle at kMaxTriggerRateHz
   std::uint64_t next_trigger_index_ = 0;
 };
 

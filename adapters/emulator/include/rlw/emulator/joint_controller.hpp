@@ -10,10 +10,16 @@
 // tracking error e = r − q obeys ë + 2ζω ė + ω² e = r̈: it vanishes at constant joint velocity and is
 // about r̈ / ω² while accelerating. The loop is integrated by RK4 with `substeps` steps per cycle.
 // Figures measured on the thesis' corner experiment: docs/emulator.md.
+//
+// The encoders sit on the motors: position() is the motor angle q_m. The links that carry the tools
+// follow it elastically (JointElasticityConfig): q̈_l = ω_n² (q_m − q_l) + 2ζ_l ω_n (q̇_m − q̇_l),
+// integrated in the same RK4 steps as the servo (one RK4 step of the joint's four states), so the
+// motor's numbers are exactly those of a rigid arm. linkPosition() is q_l; with rigid links, q_m.
 #pragma once
 
 #include "rlw/core/result.hpp"
 #include "rlw/core/units.hpp"
+#include "rlw/emulator/joint_elasticity_config.hpp"
 #include "rlw/kinematics/joint_vector.hpp"
 
 namespace rlw {
@@ -30,18 +36,27 @@ struct JointControllerConfig {
 
 class JointController {
  public:
-  /// At rest at `q_rad`. `config` must validate and `cycle_ns` be positive.
+  /// At rest at `q_rad`, rigid links. `config` must validate and `cycle_ns` be positive.
   JointController(const JointControllerConfig& config, Nanoseconds cycle_ns,
                   const JointVector& q_rad) noexcept;
+  /// At rest at `q_rad`, links elastic as `elasticity` says (which must validate when enabled).
+  JointController(const JointControllerConfig& config, const JointElasticityConfig& elasticity,
+                  Nanoseconds cycle_ns, const JointVector& q_rad) noexcept;
 
   /// One controller cycle towards the setpoint (q_d, q̇_d) for the end of the cycle. Powered.
   void follow(const JointVector& q_desired_rad, const JointVector& qd_desired_rad_s) noexcept;
-  /// One cycle without power: the brakes hold the joints; the reference restarts from here at rest.
+  /// One cycle without power: the brakes hold the motors; the reference restarts from here at
+  /// rest. Elastic links swing on about the held motors for the cycle.
   void hold() noexcept;
+  /// The brakes engage now, without a cycle passing: the motors stop; the reference restarts here.
+  void brake() noexcept;
 
-  /// The joint positions the arm really has (before the encoders' quantisation).
+  /// The motor angles, what the encoders measure (before their noise and quantisation).
   const JointVector& position() const noexcept { return q_; }
   const JointVector& velocity() const noexcept { return qd_; }
+  /// The link angles, which carry the tools (the motor angles when the links are rigid).
+  const JointVector& linkPosition() const noexcept { return elastic_ ? ql_ : q_; }
+  const JointVector& linkVelocity() const noexcept { return elastic_ ? qld_ : qd_; }
 
  private:
   double omega_;
@@ -53,6 +68,14 @@ class JointController {
   JointVector qd_;
   JointVector r_;  ///< the previous setpoint: the start of the next cycle's reference
   JointVector rd_;
+  bool elastic_;
+  double link_omega_;
+  double link_damping_;
+  JointVector ql_;
+  JointVector qld_;
+
+  JointVector linkAcceleration(const JointVector& q, const JointVector& qd, const JointVector& ql,
+                               const JointVector& qld) const noexcept;
 };
 
 }  // namespace rlw

@@ -1,0 +1,61 @@
+// sensor_test_support.hpp — helpers of the emulated sensor's tests: a run of triggers (or of
+// free-running images) with everything the host and the truth hooks saw.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "cell_test_support.hpp"
+
+namespace rlw::test {
+
+struct SensorRun {
+  std::vector<TriggerEvent> triggers;
+  std::vector<SensorResult> results;
+  std::vector<AcquisitionTruth> truth;
+  EmulatedSensorCounters counters;
+  Nanoseconds t_stop_ns = 0;  ///< when the triggers (and the sensor) were stopped
+};
+
+/// Starts the sensor in `mode` and the robot's triggers at `trigger_rate_hz` (none for 0), runs
+/// `duration_ns` draining every 100 ms, stops both, and collects what arrives for another 50 ms.
+inline SensorRun runSensor(EmulatedCell& cell, double trigger_rate_hz, Nanoseconds duration_ns,
+                           SensorMode mode = SensorMode::kTriggered) {
+  SensorRun run;
+  cell.clearAcquisitions();
+  TriggerSchedule schedule;
+  schedule.enabled = trigger_rate_hz > 0.0;
+  if (schedule.enabled) schedule.rate_hz = trigger_rate_hz;
+  EXPECT_TRUE(cell.robot().setTriggerSchedule(schedule).ok());
+  EXPECT_TRUE(cell.sensor().start(mode).ok());
+  const auto drain = [&] {
+    const std::vector<TriggerEvent> t = drainTriggers(cell.robot());
+    run.triggers.insert(run.triggers.end(), t.begin(), t.end());
+    std::vector<SensorResult> r = drainResults(cell.sensor());
+    for (SensorResult& x : r) run.results.push_back(std::move(x));
+  };
+  for (Nanoseconds t = 0; t < duration_ns; t += 100'000'000) {
+    EXPECT_TRUE(cell.sleepFor(std::min<Nanoseconds>(100'000'000, duration_ns - t)).ok());
+    drain();
+  }
+  EXPECT_TRUE(cell.robot().setTriggerSchedule(TriggerSchedule{}).ok());
+  run.t_stop_ns = cell.now();
+  EXPECT_TRUE(cell.sensor().stop().ok());
+  EXPECT_TRUE(cell.sleepFor(50'000'000).ok());
+  drain();
+  const std::span<const AcquisitionTruth> truth = cell.acquisitions();
+  run.truth.assign(truth.begin(), truth.end());
+  run.counters = cell.sensor().counters();
+  return run;
+}
+
+/// The truth of each image by its trigger index (triggered runs: one image per index).
+inline std::map<std::uint64_t, AcquisitionTruth> truthByIndex(const SensorRun& run) {
+  std::map<std::uint64_t, AcquisitionTruth> by_index;
+  for (const AcquisitionTruth& t : run.truth) by_index[t.trigger_index] = t;
+  return by_index;
+}
+
+}  // namespace rlw::test

@@ -1,0 +1,95 @@
+// sim_sync_command.cpp — `rlw sim sync`: the sine experiment of thesis 6.5.2 on the emulated cell
+// (docs/sync.md): the delay ΔT found by the MSE minimum against the truth, and the residual of the
+// seam synchronised with it (fig. 6.15).
+#include <string>
+
+#include "command.hpp"
+#include "json_writer.hpp"
+#include "rlw/conformance/sync_run.hpp"
+#include "sync_cell.hpp"
+
+namespace rlw::cli {
+namespace {
+
+constexpr std::string_view kWords = "sim sync";
+
+constexpr OptionSpec kOptions[] = {
+    {"delay-ms", true, "the sensor's mean delay from trigger to image, ms (default 4.9)"},
+    {"jitter-ms", true,
+     "its peak-to-peak jitter, ms: the jitter sources scaled, the mean kept (default 0.6)"},
+    {"freq-hz", true, "the sine's frequency, Hz (default 1.5)"},
+    {"amplitude-mm", true, "the sine's amplitude along y_S, mm (default 2)"},
+    {"loss", true, "the fraction of result packets lost, in [0, 1) (default 0)"},
+    {"seed", true, "seed of the emulated cell (default 1)"},
+    {"free-running", false, "the sensor runs free; results are stamped with their arrival time"},
+    {"json", false, "JSON output (the only form; accepted for scripts)"},
+};
+
+int run(const Arguments& args, Io& io) {
+  const Result<SyncCellOptions> options = syncCellOptions(args);
+  if (!options.ok()) return reportError(io, kWords, options.error(), true);
+  const Result<double> frequency = args.number("freq-hz", 1.5);
+  if (!frequency.ok()) return reportError(io, kWords, frequency.error(), true);
+  if (!(*frequency > 0.0 && *frequency <= 50.0)) {
+    return reportError(io, kWords,
+                       Error::format(ErrorKind::kInvalidArgument,
+                                     "--freq-hz {}: give a frequency in (0, 50] Hz", *frequency),
+                       true);
+  }
+  const Result<double> amplitude = args.number("amplitude-mm", 2.0);
+  if (!amplitude.ok()) return reportError(io, kWords, amplitude.error(), true);
+  if (!(*amplitude > 0.0 && *amplitude <= 7.0)) {
+    return reportError(
+        io, kWords,
+        Error::format(ErrorKind::kInvalidArgument,
+                      "--amplitude-mm {}: give an amplitude in (0, 7] mm (the scan line is 14 mm)",
+                      *amplitude),
+        true);
+  }
+  Result<SyncCell> cell = makeSyncCell(*options);
+  if (!cell.ok()) return reportError(io, kWords, cell.error());
+  const SensorMode mode = args.has("free-running") ? SensorMode::kFreeRunning : SensorMode::kTriggered;
+  const Result<conformance::SyncRun> sync =
+      conformance::runSync(cell->under_test, syncExperimentSettings(*frequency, *amplitude, mode));
+  if (!sync.ok()) return reportError(io, kWords, sync.error());
+  const SineExperimentAnalysis& a = sync->analysis;
+  JsonWriter w;
+  w.beginObject();
+  w.key("true_delay_ms").value(trueDelayMs(*cell, *sync));
+  w.key("estimated_delay_ms").value(outputMs(a.delay.delay_ns));
+  w.key("residual_max_um").value(a.residual_max_um);
+  w.key("residual_rms_um").value(a.residual_rms_um);
+  w.key("results").value(static_cast<std::uint64_t>(a.results));
+  w.key("dropped").value(static_cast<std::uint64_t>(a.dropped));
+  w.endObject();
+  io.out << w.str() << '\n';
+  return kExitOk;
+}
+
+}  // namespace
+
+const Command kSimSyncCommand = {
+    "sim sync",
+    "the sine experiment of thesis 6.5.2 on the emulated cell: sync delay and residual",
+    "rlw sim sync [--delay-ms D] [--jitter-ms J] [--freq-hz F] [--amplitude-mm A] [--loss FRACTION]\n"
+    "             [--seed N] [--free-running] [--json]",
+    "Runs the synchronisation experiment of thesis 6.5.2 on the emulated RX90 cell (docs/sync.md):\n"
+    "the sensor tool rests over the middle of the line seam, then oscillates along y_S, A sin(2 pi F t)\n"
+    "for 4 s (at least 3 periods), while the controller triggers the sensor at 200 Hz. The delay dT\n"
+    "is the minimum of the MSE between the sensor's and the robot's displacement (eq. 6.28-6.29) on\n"
+    "a 0.2 ms grid, refined by a parabola; the results are then synchronised with it (eq. 6.26-6.27,\n"
+    "6.1), and the residual is the spread of the seam points across the seam (fig. 6.15). Prints\n"
+    "  {\"true_delay_ms\":..,\"estimated_delay_ms\":..,\"residual_max_um\":..,\"residual_rms_um\":..,\n"
+    "   \"results\":N,\"dropped\":N}\n"
+    "true_delay_ms is the emulated sensor's mean delay; results the sensor results received, dropped\n"
+    "those not placed (off-sheet, skipped, unknown trigger). --delay-ms sets the mean delay through\n"
+    "the fixed latency; --jitter-ms scales the network, poll and start jitter together to that\n"
+    "peak-to-peak spread (and the sensor clock's drift with the poll period), keeping the mean.\n"
+    "--free-running: the sensor acquires at its own 200 Hz and\n"
+    "results carry their arrival time only; dT is then the (negative) offset from arrival to image,\n"
+    "true_delay_ms its true mean, and the residual shows what running without triggers costs.\n"
+    "Errors: a bad option exits 2; a sine the robot cannot follow exits 1.",
+    kOptions,
+    run};
+
+}  // namespace rlw::cli

@@ -1,0 +1,136 @@
+// sync_cell.cpp — the emulated cell of the sync commands (sync_cell.hpp).
+#include "sync_cell.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace rlw::cli {
+namespace {
+
+Result<std::optional<double>> optionalNumber(const Arguments& args, std::string_view name) {
+  if (!args.has(name)) return std::optional<double>{};
+  const Result<double> v = args.number(name, 0.0);
+  if (!v.ok()) return v.error();
+  return std::optional<double>(*v);
+}
+
+}  // namespace
+
+Result<SyncCellOptions> syncCellOptions(const Arguments& args) {
+  SyncCellOptions out;
+  const Result<std::optional<double>> delay = optionalNumber(args, "delay-ms");
+  if (!delay.ok()) return delay.error();
+  if (*delay && !(**delay > 0.0)) {
+    return Error::format(ErrorKind::kInvalidArgument, "--delay-ms {}: the mean delay must be positive",
+                         **delay);
+  }
+  out.delay_ms = *delay;
+  const Result<std::optional<double>> jitter = optionalNumber(args, "jitter-ms");
+  if (!jitter.ok()) return jitter.error();
+  if (*jitter && !(**jitter > 0.0)) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "--jitter-ms {}: the peak-to-peak jitter must be positive", **jitter);
+  }
+  out.jitter_ms = *jitter;
+  const Result<double> loss = args.number("loss", 0.0);
+  if (!loss.ok()) return loss.error();
+  if (!(*loss >= 0.0 && *loss < 1.0)) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "--loss {}: give the fraction of results lost, in [0, 1)", *loss);
+  }
+  out.loss_fraction = *loss;
+  const Result<std::uint64_t> seed = args.unsignedInteger("seed", 1);
+  if (!seed.ok()) return seed.error();
+  out.seed = *seed;
+  return out;
+}
+
+Result<EmulatedSensorTiming> syncTiming(const SyncCellOptions& options) {
+  EmulatedSensorTiming timing;
+  const double mean_ms = options.delay_ms.value_or(timing.meanDelayMs());
+  if (options.jitter_ms) {
+    const double scale = *options.jitter_ms / timing.jitterMs();
+    timing.network_latency_min_ms *= scale;
+    timing.network_latency_max_ms *= scale;
+    timing.poll_rate_hz /= scale;
+    timing.start_jitter_max_ms *= scale;
+    // The sensor's clock drifts so that its polls slide through the trigger grid (a 200 Hz grid is
+    // a whole number of poll periods): the drift scales with the poll period, so that over a run
+    // the polls slide through as large a part of their period as at the default (up to the
+    // emulator's 1000 ppm).
+    timing.clock_drift_ppm = std::clamp(timing.clock_drift_ppm * scale, -1000.0, 1000.0);
+  }
+  timing.fixed_latency_ms += mean_ms - timing.meanDelayMs();
+  if (timing.fixed_latency_ms < 0.0) {
+    return Error::format(
+        ErrorKind::kInvalidArgument,
+        "a mean delay of {:g} ms with a jitter of {:g} ms would need a fixed latency of {:.3f} ms; "
+        "the delay must be at least {:.3f} ms (half the acquisition and the jitter sources' mean)",
+        mean_ms, timing.jitterMs(), timing.fixed_latency_ms, mean_ms - timing.fixed_latency_ms);
+  }
+  if (const Status valid = timing.validate(); !valid) {
+    return Error::format(ErrorKind::kInvalidArgument, "--delay-ms {:g}, --jitter-ms {:g}: {}", mean_ms,
+                         options.jitter_ms.value_or(EmulatedSensorTiming{}.jitterMs()),
+                         valid.error().message());
+  }
+  return timing;
+}
+
+Result<SyncCell> makeSyncCell(const SyncCellOptions& options) {
+  const Result<EmulatedSensorTiming> timing = syncTiming(options);
+  if (!timing.ok()) return timing.error();
+  EmulatedCellConfig config = EmulatedCellConfig::defaults();
+  config.seed = options.seed;
+  config.sensor.timing = *timing;
+  config.sensor.faults.loss_fraction = options.loss_fraction;
+  if (config.seams.empty()) return Error(ErrorKind::kInternal, "the emulated cell's scene has no seam");
+  Result<std::unique_ptr<EmulatedCell>> made = EmulatedCell::create(config);
+  if (!made.ok()) return made.error();
+  SyncCell out;
+  out.cell = std::shared_ptr<EmulatedCell>(std::move(*made));
+  EmulatedCell& cell = *out.cell;
+  const SeamModel& seam = cell.config().seams.front();
+  conformance::CellUnderTest& u = out.under_test;
+  u.robot = &cell.robot();
+  u.sensor = &cell.sensor();
+  u.clock = &cell;
+  u.sensor_tool = Tool{"sensor", cell.config().T_N_S};
+  u.T_B_S_start = seam.frame(seam.locationAtArcLength(0.5 * seam.length()));
+  u.truth.delay_ns = cell.config().sensor.timing.meanDelayNs();
+  u.truth.results_lost = [c = &cell] { return c->sensor().counters().lost; };
+  u.owner = out.cell;
+  return out;
+}
+
+int syncPeriods(double frequency_hz) {
+  return std::max(3, static_cast<int>(std::lround(4.0 * frequency_hz)));
+}
+
+SineExperimentSettings syncExperimentSettings(double frequency_hz, double amplitude_mm, SensorMode mode) {
+  SineExperimentSettings settings = conformance::syncSettings(mode);
+  settings.move.frequency_hz = frequency_hz;
+  settings.move.amplitude_mm = amplitude_mm;
+  settings.move.periods = syncPeriods(frequency_hz);
+  return settings;
+}
+
+double trueDelayMs(const SyncCell& cell, const conformance::SyncRun& run) {
+  if (run.settings.sensor_mode == SensorMode::kTriggered) {
+    return outputMs(cell.cell->config().sensor.timing.meanDelayNs());
+  }
+  // Free-running: the images of this run, by the index their results carry (the latest of each).
+  std::unordered_map<std::uint64_t, Nanoseconds> images;
+  for (const AcquisitionTruth& a : cell.cell->acquisitions()) images[a.trigger_index] = a.t_acquisition_ns;
+  double sum_ms = 0.0;
+  std::size_t n = 0;
+  for (const SensorResult& r : run.record.results) {
+    const auto it = images.find(r.trigger_index);
+    if (!r.features.onsheet || it == images.end()) continue;
+    sum_ms += nsToMilliseconds(it->second - r.t_received_ns);
+    ++n;
+  }
+  return n == 0 ? std::nan("") : sum_ms / static_cast<double>(n);
+}
+
+}  // namespace rlw::cli
