@@ -123,7 +123,7 @@ TEST(SimSync, ASineTheArmCannotFollowFails) {
       << o.err;
 }
 
-TEST(SimSyncSweep, TheDelayFallsByTheLinkLagAtHighFrequencyAndThePlotIsWritten) {
+TEST(SimSyncSweep, TheDelayFoundIsTheTrueOneLessTheLinkLagAndThePlotIsWritten) {
   const std::string svg = ::testing::TempDir() + "rlw_sync_sweep.svg";
   const Outcome o = runRlw({"sim", "sync-sweep", "--frequencies-hz", "1.5,8,10", "--svg", svg});
   ASSERT_EQ(o.code, 0) << o.err;
@@ -145,8 +145,10 @@ TEST(SimSyncSweep, TheDelayFallsByTheLinkLagAtHighFrequencyAndThePlotIsWritten) 
   EXPECT_EQ(field(points[0].struct_value(), "amplitude_mm"), 2.0);
   EXPECT_EQ(field(points[0].struct_value(), "periods"), 6.0);
   EXPECT_LT(field(points[2].struct_value(), "amplitude_mm"), 2.0);  // 2 mm at 10 Hz is beyond the arm
-  EXPECT_LT(found[1], found[0] - 0.2);
-  EXPECT_LT(found[2], found[1]);
+  // The link lag grows with the frequency (docs/emulator.md, "Joint elasticity").
+  EXPECT_LT(field(points[1].struct_value(), "link_shift_ms"), field(points[0].struct_value(), "link_shift_ms"));
+  EXPECT_LT(field(points[2].struct_value(), "link_shift_ms"), field(points[1].struct_value(), "link_shift_ms"));
+  EXPECT_LT(field(points[2].struct_value(), "link_shift_ms"), -0.04);
   // One progress line per frequency on standard error.
   const std::vector<std::string> progress = lines(o.err);
   ASSERT_EQ(progress.size(), 3U) << o.err;

@@ -48,7 +48,7 @@ Lag measuredLag(double frequency_hz) {
   JointController servo(JointControllerConfig{}, elasticity, 4'000'000, JointVector::Zero());
   const double omega = 2.0 * kPi * frequency_hz;
   constexpr double kAmplitude = 0.01;  // rad
-  constexpr int kSettle = 500;         // 2 s: the link's transient (ζω_n = 12.6 /s) has gone
+  constexpr int kSettle = 500;         // 2 s: the link's transient (ζω_n = 25 /s) has gone
   constexpr int kRecord = 500;         // 2 s: a whole number of periods at 1.5, 4, 8 and 10 Hz
   std::vector<double> motor;
   std::vector<double> link;
@@ -69,12 +69,12 @@ Lag measuredLag(double frequency_hz) {
   return {(m.phase_rad - l.phase_rad) / omega * 1e3, l.amplitude / m.amplitude};
 }
 
-TEST(JointElasticity, TheAnalyticalDelayIsSmallAtTheSyncFrequencyAndHalfAMillisecondAtTen) {
+TEST(JointElasticity, TheAnalyticalDelayIsAMicrosecondAtTheSyncFrequencyAndFiftyAtTen) {
   const JointElasticityConfig e;
-  EXPECT_NEAR(e.phaseDelayMs(1.5), 0.009, 0.001);
-  EXPECT_NEAR(e.phaseDelayMs(10.0), 0.523, 0.001);
+  EXPECT_NEAR(e.phaseDelayMs(1.5), 0.00112, 0.00001);
+  EXPECT_NEAR(e.phaseDelayMs(10.0), 0.0529, 0.0001);
   // atan(2ζr / (1 − r²)) − atan(2ζr), r = f / f_n, over ω.
-  const double r = 8.0 / 20.0;
+  const double r = 8.0 / 40.0;
   const double expected = (std::atan(0.2 * r / (1 - r * r)) - std::atan(0.2 * r)) / (2 * kPi * 8.0) * 1e3;
   EXPECT_NEAR(e.phaseDelayMs(8.0), expected, 1e-12);
   JointElasticityConfig rigid;
@@ -126,7 +126,7 @@ TEST(JointElasticity, RigidLinksAreTheMotorsAndTheMotorsDoNotFeelTheLinks) {
   held.brake();
   const double swing = (held.linkPosition() - held.position()).norm();
   EXPECT_GT(swing, 1e-6);
-  for (int k = 0; k < 250; ++k) held.hold();  // 1 s: e^(−12.6) of the swing is left
+  for (int k = 0; k < 250; ++k) held.hold();  // 1 s: e^(−25) of the swing is left
   EXPECT_LT((held.linkPosition() - held.position()).norm(), 1e-4 * swing + 1e-12);
 }
 
