@@ -176,7 +176,7 @@ class EmulatedSensor::Impl {
             std::llround(frame_origin_ns_ + static_cast<double>(frame_n_) * frame_period_ns_);
         if (start >= t1) break;
         ++frame_n_;
-        startAcquisition(own_count_++, start, start);
+        startAcquisition(own_count_++, start, start, /*own_frame=*/true);
       }
     }
     std::size_t seen = 0;
@@ -244,9 +244,12 @@ class EmulatedSensor::Impl {
   }
 
   // An acquisition would start at `start`: start it, or answer at once that the sensor is busy.
-  void startAcquisition(std::uint64_t index, Nanoseconds t_trigger_ns, Nanoseconds start) noexcept {
-    const bool busy =
-        start < acquisition_end_ns_ || (tat_ns_ != kNever && start < tat_ns_ - rate_tolerance_ns_);
+  // The frame-rate limit is for triggers; the sensor's own free-running frames come at its own
+  // rate on its own (drifting) clock, which the validated config keeps above the acquisition time.
+  void startAcquisition(std::uint64_t index, Nanoseconds t_trigger_ns, Nanoseconds start,
+                        bool own_frame = false) noexcept {
+    const bool busy = start < acquisition_end_ns_ ||
+                      (!own_frame && tat_ns_ != kNever && start < tat_ns_ - rate_tolerance_ns_);
     if (busy) {
       ++counters_.skipped;
       Packet skipped;

@@ -88,13 +88,15 @@ Status EmulatedSensorConfig::validate() const noexcept {
                          "{}: free_running_rate_hz {} is outside (0, {}] Hz (up to timing.max_rate_hz)",
                          kSensor, free_running_rate_hz, timing.max_rate_hz);
   }
-  if (1000.0 / free_running_rate_hz < timing.acquisition_ms) {
+  // The frame period on the controller's clock: the sensor's clock runs clock_drift_ppm fast.
+  const double clock_rate = 1.0 + timing.clock_drift_ppm * 1e-6;
+  if (1000.0 / free_running_rate_hz / clock_rate < timing.acquisition_ms) {
     return Error::format(
         ErrorKind::kInvalidArgument,
-        "{}: free_running_rate_hz {} gives a period of {} ms, shorter than the acquisition of "
-        "{} ms; at most {} Hz is allowed",
-        kSensor, free_running_rate_hz, 1000.0 / free_running_rate_hz, timing.acquisition_ms,
-        1000.0 / timing.acquisition_ms);
+        "{}: free_running_rate_hz {} gives a period of {:.6g} ms on the controller's clock, shorter than the "
+        "acquisition of {} ms; at most {:.6g} Hz is allowed",
+        kSensor, free_running_rate_hz, 1000.0 / free_running_rate_hz / clock_rate, timing.acquisition_ms,
+        1000.0 / timing.acquisition_ms / clock_rate);
   }
   if (result_capacity < 1 || result_capacity > 10'000'000) {
     return Error::format(ErrorKind::kInvalidArgument, "{}: result_capacity {} is outside [1, 10000000]",

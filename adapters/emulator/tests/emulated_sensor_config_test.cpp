@@ -78,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(
                c.sensor.timing.max_rate_hz = 1000.0;
                c.sensor.free_running_rate_hz = 500.0;
              },
-             "period of 2 ms, shorter than the acquisition of 3.5 ms"},
+             "period of 1.9998 ms on the controller's clock, shorter than the acquisition of 3.5 ms"},
         Case{"capacity", [](EmulatedCellConfig& c) { c.sensor.result_capacity = 0; },
              "result_capacity 0 is outside [1, 10000000]"},
         Case{"truth", [](EmulatedCellConfig& c) { c.sensor.truth_capacity = 0; },

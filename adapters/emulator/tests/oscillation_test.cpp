@@ -165,5 +165,32 @@ TEST(SineExperiment, TheDelayFoundShiftsWithFrequencyByTheElasticLag) {
   RecordProperty("delay_8Hz_ms", std::to_string(high_ms));
 }
 
+// The sensor measures s_y: a sine along another axis is refused before anything starts.
+TEST(SineExperiment, AMotionNotAlongTheSensorsYAxisIsRefusedAndStartsNothing) {
+  auto cell = makeCell(EmulatedCellConfig{});
+  moveSensorOverSeam(*cell);
+  SineExperimentSettings settings;
+  settings.move = sine(2.0, 1.5, 6);
+  settings.move.axis = Eigen::Vector3d::UnitX();
+  const Result<SineExperimentRecord> record =
+      runSineExperiment(cell->robot(), cell->sensor(), *cell, sensorTool(), settings);
+  ASSERT_FALSE(record.ok());
+  EXPECT_EQ(record.error().kind(), ErrorKind::kInvalidArgument);
+  EXPECT_NE(std::string(record.error().message()).find("not y"), std::string::npos) << record.error().describe();
+  EXPECT_FALSE(cell->sensor().mode().has_value());
+  EXPECT_FALSE(cell->robot().status()->moving);
+}
+
+// Free-running, the sensor takes every frame of its own clock however long it runs (its clock runs
+// 100 ppm fast: the trigger frame limit must not creep up on its own frames).
+TEST(FreeRunning, TwelveSecondsWithoutASkippedFrame) {
+  auto cell = makeCell(EmulatedCellConfig{});
+  ASSERT_TRUE(cell->sensor().start(SensorMode::kFreeRunning).ok());
+  ASSERT_TRUE(cell->sleepFor(12'000'000'000).ok());
+  const EmulatedSensorCounters c = cell->sensor().counters();
+  EXPECT_EQ(c.skipped, 0U);
+  EXPECT_NEAR(static_cast<double>(c.images), 12.0 * 200.0 * 1.0001, 2.0);
+}
+
 }  // namespace
 }  // namespace rlw::test

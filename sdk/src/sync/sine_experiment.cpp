@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <unordered_map>
 
 #include "rlw/kinematics/dgm.hpp"
+#include "rlw/motion/stop_reason.hpp"
 
 namespace rlw {
 namespace {
@@ -41,20 +43,34 @@ Status drainAll(IRobot& robot, ISensor& sensor, SineExperimentRecord& record) {
 
 Result<SineExperimentRecord> runSineExperiment(IRobot& robot, ISensor& sensor, IClock& clock, const Tool& sensor_tool,
                                                const SineExperimentSettings& settings) {
+  if (const Status s = settings.move.validate(); !s) return s.error();
+  // y^S is −s_y: the motion must be along the sensor's y axis for the two series to compare.
+  if (std::abs(settings.move.axis.normalized().dot(Eigen::Vector3d::UnitY())) < 1.0 - 1e-9) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "the sine experiment moves the sensor along its y axis (the sensor measures s_y); the "
+                         "axis ({}, {}, {}) is not y",
+                         settings.move.axis.x(), settings.move.axis.y(), settings.move.axis.z());
+  }
   SineExperimentRecord record;
   const Result<Pose> start = robot.here(sensor_tool, Frame{});
   if (!start.ok()) return start.error();
   record.T_B_S0 = *start;
+  // Discard what came before the experiment, then start the sensor before the first trigger, so
+  // that every trigger of the record can have its result.
+  if (const Status s = drainAll(robot, sensor, record); !s) return s.error();
+  record.joints.clear();
+  record.triggers.clear();
+  record.results.clear();
+  if (const Status s = sensor.start(settings.sensor_mode); !s) return s.error();
   const bool triggered = settings.sensor_mode == SensorMode::kTriggered;
   TriggerSchedule schedule;
   schedule.enabled = triggered;
   schedule.rate_hz = settings.trigger_rate_hz;
-  if (const Status s = robot.setTriggerSchedule(schedule); !s) return s.error();
-  if (const Status s = sensor.start(settings.sensor_mode); !s) {
-    (void)robot.setTriggerSchedule(TriggerSchedule{});  // the triggers go off again: the cell as it was
+  if (const Status s = robot.setTriggerSchedule(schedule); !s) {
+    (void)sensor.stop();  // the sensor stops again; the trigger schedule was refused unchanged
     return s.error();
   }
-  // From here on, leave the cell as it was on every path.
+  // From here on, switch the triggers off and stop the sensor on every path.
   const auto finish = [&](Status outcome) -> Result<SineExperimentRecord> {
     const Status triggers_off = robot.setTriggerSchedule(TriggerSchedule{});
     const Status sensor_off = sensor.stop();
@@ -63,18 +79,30 @@ Result<SineExperimentRecord> runSineExperiment(IRobot& robot, ISensor& sensor, I
     if (!sensor_off) return sensor_off.error();
     return std::move(record);
   };
-  // Discard what came before the experiment.
-  if (const Status s = drainAll(robot, sensor, record); !s) return finish(s);
-  record.joints.clear();
-  record.triggers.clear();
-  record.results.clear();
   if (const Status s = robot.oscillate(sensor_tool, Frame{}, settings.move); !s) return finish(s);
+  // The oscillation takes periods / frequency; a robot still moving after twice that and a second
+  // more has gone wrong.
+  const Nanoseconds duration_ns = millisecondsToNs(1000.0 * settings.move.periods / settings.move.frequency_hz);
+  const Nanoseconds deadline_ns = clock.now() + 2 * duration_ns + 1'000'000'000;
   for (;;) {
     if (const Status s = clock.sleepFor(settings.drain_period_ns); !s) return finish(s);
     if (const Status s = drainAll(robot, sensor, record); !s) return finish(s);
     const Result<RobotStatus> status = robot.status();
     if (!status.ok()) return finish(status.error());
-    if (!status->moving) break;
+    if (!status->moving) {
+      if (status->last_stop != StopReason::kCompleted) {
+        return finish(status->last_error ? *status->last_error
+                                         : Error::format(ErrorKind::kRefused,
+                                                         "the sine motion did not complete: the robot stopped ({})",
+                                                         toString(status->last_stop)));
+      }
+      break;
+    }
+    if (clock.now() > deadline_ns) {
+      return finish(Error::format(ErrorKind::kTimeout,
+                                  "the sine motion of {:.1f} s is still running after {:.1f} s",
+                                  nsToSeconds(duration_ns), nsToSeconds(2 * duration_ns + 1'000'000'000)));
+    }
   }
   // The last results arrive after the last trigger: wait for them.
   if (const Status s = robot.setTriggerSchedule(TriggerSchedule{}); !s) return finish(s);
@@ -103,17 +131,15 @@ Result<SineExperimentAnalysis> analyseSineExperiment(const SineExperimentRecord&
   // y^S: −s_y of each onsheet result, at its trigger's time (or, free-running, its arrival time).
   std::vector<TimedValue> sensor_y;
   const bool triggered = settings.sensor_mode == SensorMode::kTriggered;
-  std::vector<Nanoseconds> trigger_time;
-  for (const TriggerEvent& t : record.triggers) {
-    if (t.index >= trigger_time.size()) trigger_time.resize(t.index + 1, -1);
-    trigger_time[t.index] = t.t_ns;
-  }
+  std::unordered_map<std::uint64_t, Nanoseconds> trigger_time;  // by index: indices need not start at 0
+  for (const TriggerEvent& t : record.triggers) trigger_time[t.index] = t.t_ns;
   for (const SensorResult& r : record.results) {
     if (!r.features.onsheet) continue;
     Nanoseconds t = r.t_received_ns;
     if (triggered) {
-      if (r.trigger_index >= trigger_time.size() || trigger_time[r.trigger_index] < 0) continue;
-      t = trigger_time[r.trigger_index];
+      const auto found = trigger_time.find(r.trigger_index);
+      if (found == trigger_time.end()) continue;
+      t = found->second;
     }
     sensor_y.push_back({t, -r.features.sy_mm});
   }

@@ -44,8 +44,11 @@ struct SineExperimentRecord {
 };
 
 /// Runs the experiment from the robot's current pose. The sensor tool must be at rest, aligned
-/// with a straight seam in its field of view. Errors: those of the calls it makes (power off,
-/// unsupported oscillation, a sensor already started, …); the robot and sensor are left stopped.
+/// with a straight seam in its field of view. Errors: kInvalidArgument for a bad move or one not
+/// along the sensor's y axis; those of the calls it makes (power off, unsupported oscillation, a
+/// sensor already started, …); the robot's last_error, or kRefused, when the sine motion stops
+/// short; kTimeout when it is still running after twice its duration and a second. The trigger
+/// schedule is switched off and the sensor stopped on every path.
 Result<SineExperimentRecord> runSineExperiment(IRobot& robot, ISensor& sensor, IClock& clock,
                                                const Tool& sensor_tool, const SineExperimentSettings& settings);
 

@@ -53,7 +53,7 @@ struct EmulatedSensorCounters {
   std::size_t skipped = 0;            ///< triggers answered with a skipped result (sensor busy)
   std::size_t lost = 0;               ///< result packets lost (EmulatedSensorFaults::loss_fraction)
   std::size_t late = 0;               ///< result packets delayed by late_extra_ms
-  std::size_t reordered = 0;          ///< result packets delivered after their successor
+  std::size_t reordered = 0;          ///< result packets held back to go after their successor (at most kReorderHoldMs)
   std::size_t overflowed = 0;         ///< results dropped because the result ring was full
 };
 
