@@ -11,13 +11,6 @@
 namespace rlw::cli::test {
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string temporaryPath(const std::string& name) { return testing::TempDir() + "rlw_conformance_" + name; }
 
 TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {

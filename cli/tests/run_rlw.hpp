@@ -2,6 +2,8 @@
 // JSON mapping (google.protobuf.Struct), for the tool's tests.
 #pragma once
 
+#include <cmath>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -51,6 +53,20 @@ inline std::vector<std::string> lines(const std::string& text) {
 }
 
 inline double number(const google::protobuf::Value& v) { return v.number_value(); }
+
+/// A number field of a JSON object; a missing field fails the test and gives NaN.
+inline double field(const google::protobuf::Struct& json, const std::string& key) {
+  EXPECT_TRUE(json.fields().contains(key)) << key;
+  return json.fields().contains(key) ? json.fields().at(key).number_value() : std::nan("");
+}
+
+/// A whole file as a string; empty when it cannot be read.
+inline std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 inline std::vector<double> numbers(const google::protobuf::Value& v) {
   std::vector<double> out;

@@ -9,18 +9,6 @@
 namespace rlw::cli::test {
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-double field(const google::protobuf::Struct& json, const std::string& key) {
-  EXPECT_TRUE(json.fields().contains(key)) << key;
-  return json.fields().contains(key) ? json.fields().at(key).number_value() : std::nan("");
-}
-
 TEST(SimMotion, CornerKeepsItsBoundsAndTracksWithinTenthsOfAMillimetre) {
   const Outcome o = runRlw({"sim", "motion", "--scenario", "corner"});
   ASSERT_EQ(o.code, 0) << o.err;

@@ -12,18 +12,6 @@
 namespace rlw::cli::test {
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-double field(const google::protobuf::Struct& json, const std::string& key) {
-  EXPECT_TRUE(json.fields().contains(key)) << key;
-  return json.fields().contains(key) ? json.fields().at(key).number_value() : std::nan("");
-}
-
 google::protobuf::Struct sync(const std::vector<std::string>& options) {
   std::vector<std::string> args = {"sim", "sync"};
   args.insert(args.end(), options.begin(), options.end());

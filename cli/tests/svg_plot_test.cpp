@@ -12,13 +12,6 @@
 namespace rlw::cli::test {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(SvgPlot, ALineRunsCornerToCornerOfItsRoundedRange) {
   PlotSpec plot;
   plot.title = "a <b> & c";
@@ -83,7 +76,7 @@ TEST(SimMotion, SvgPlotsBothSpeeds) {
   std::remove(path.c_str());
   const Outcome o = runRlw({"sim", "motion", "--scenario", "corner", "--svg", path});
   ASSERT_EQ(o.code, 0) << o.err;
-  const std::string svg = slurp(path);
+  const std::string svg = readFile(path);
   EXPECT_NE(svg.find("linear speed (mm/s)"), std::string::npos);
   EXPECT_NE(svg.find("rotational speed (deg/s)"), std::string::npos);
   std::size_t vertices = 0;
