@@ -13,6 +13,7 @@ option(RLW_BUILD_TESTS "Build the unit tests" ON)
 option(RLW_BUILD_BENCHMARKS "Build the Google Benchmark executable rlw_bench" ON)
 option(RLW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+include(cmake/RlwBuildSpeed.cmake)
 include(cmake/RlwCompileOptions.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -18,7 +18,7 @@
 #include "rlw/conformance/runner.hpp"
 
 namespace rlw::cli {
-namespace {
+namespace conformance_command {
 
 constexpr std::string_view kWords = "conformance";
 
@@ -105,11 +105,11 @@ int run(const Arguments& args, Io& io) {
   return report->passed() ? kExitOk : kExitFailed;
 }
 
-}  // namespace
+}  // namespace conformance_command
 
 const Command kConformanceCommand = {
     "conformance",
-    "certify robot (and sensor) adapters: run the conformance profiles, write the certificate",
+    "certify robot (and sensor) adapters: conformance_command::run the conformance profiles, write the certificate",
     "rlw conformance --robot NAME[,NAME...] [--sensor NAME[,NAME...]] [--profile NAME[,NAME...]]\n"
     "                [--junit FILE] [--json FILE] | --list",
     "Runs the conformance profiles against the adapters this build certifies, each check on a fresh\n"
@@ -123,7 +123,7 @@ const Command kConformanceCommand = {
     "one failed, 2 for an unknown robot, sensor or profile, or a cell profile without --sensor.\n"
     "--list prints {\"robots\":[...],\"sensors\":[...],\"profiles\":[{\"name\",\"description\",\n"
     "\"needs_sensor\",\"checks\"}]}. Checks, figures and thresholds: docs/conformance.md.",
-    kOptions,
-    run};
+    conformance_command::kOptions,
+    conformance_command::run};
 
 }  // namespace rlw::cli

@@ -16,7 +16,7 @@
 #include "rlw/seam/standard_seam.hpp"
 
 namespace rlw::cli {
-namespace {
+namespace demo_command {
 
 constexpr OptionSpec kOptions[] = {
     {"seam", true, "standard seam to follow (default corner)"},
@@ -143,7 +143,7 @@ int run(const Arguments& args, Io& io) {
   return kExitOk;
 }
 
-}  // namespace
+}  // namespace demo_command
 
 const Command kDemoCommand = {
     "demo", "the sensor follows the corner seam on an RX90 with robot errors",
@@ -153,6 +153,6 @@ const Command kDemoCommand = {
     "model; an actual model with robot errors (encoder offsets of 0.06 deg on average by default)\n"
     "places the sensor. Prints what the laser-line sensor measures: the statistics of s_y, s_z\n"
     "and s_rx, which would all be zero (up to noise) on a perfect robot.",
-    kOptions, run};
+    demo_command::kOptions, demo_command::run};
 
 }  // namespace rlw::cli

@@ -10,7 +10,7 @@
 #include "rlw/kinematics/igm.hpp"
 
 namespace rlw::cli {
-namespace {
+namespace kin_commands {
 
 constexpr OptionSpec kFkOptions[] = {
     {"robot", true, "rx90 (default) or rx130"},
@@ -113,7 +113,7 @@ int runIk(const Arguments& args, Io& io) {
   return runBatch(io, "kin ik", [&](std::string_view line) { return inverse(*robot, line, reference, all); });
 }
 
-}  // namespace
+}  // namespace kin_commands
 
 const Command kKinFkCommand = {
     "kin fk", "flange pose T_base_flange from joint angles (DGM)",
@@ -121,7 +121,7 @@ const Command kKinFkCommand = {
     "Prints {\"robot\":..,\"position_mm\":[x,y,z],\"rxryrz_deg\":[rx,ry,rz],\"matrix\":[[4 numbers] x4]}\n"
     "for the flange frame N in the base frame B (nominal model, thesis app. C.1). Without\n"
     "--joints-deg, reads one comma-separated joint vector per line from standard input.",
-    kFkOptions, runFk};
+    kin_commands::kFkOptions, kin_commands::runFk};
 
 const Command kKinIkCommand = {
     "kin ik", "joint solutions for a flange pose (IGM, all 8 configurations)",
@@ -131,6 +131,6 @@ const Command kKinIkCommand = {
     "within the joint limits, or with --all all 8 (at a singularity, the documented choice:\n"
     "docs/kinematics.md). An unreachable pose exits with 1. Without --pose-mm-deg, reads one pose\n"
     "per line from standard input.",
-    kIkOptions, runIk};
+    kin_commands::kIkOptions, kin_commands::runIk};
 
 }  // namespace rlw::cli

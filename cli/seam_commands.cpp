@@ -5,7 +5,7 @@
 #include "rlw/seam/standard_seam.hpp"
 
 namespace rlw::cli {
-namespace {
+namespace seam_points_command {
 
 constexpr OptionSpec kOptions[] = {
     {"seam", true, "line, corner, sine, curved or curved-sine"},
@@ -26,7 +26,7 @@ int run(const Arguments& args, Io& io) {
   return runSingle(io, "seam points", seamPointsToJson(*points));
 }
 
-}  // namespace
+}  // namespace seam_points_command
 
 const Command kSeamPointsCommand = {
     "seam points", "base points of a standard seam in the robot base frame",
@@ -34,6 +34,6 @@ const Command kSeamPointsCommand = {
     "Prints {\"points\":[{\"position_mm\":[x,y,z],\"normal\":[nx,ny,nz]}, ...]} in the robot base\n"
     "frame: the seam's base points and unit outward surface normals. The dimensions and the\n"
     "placement of each seam are in docs/seam.md. The output is a valid --seam-file.",
-    kOptions, run};
+    seam_points_command::kOptions, seam_points_command::run};
 
 }  // namespace rlw::cli

@@ -9,7 +9,7 @@
 #include "seam_source.hpp"
 
 namespace rlw::cli {
-namespace {
+namespace sensor_measure_command {
 
 constexpr OptionSpec kOptions[] = {
     {"seam", true, "a standard seam: line, corner, sine, curved or curved-sine"},
@@ -51,7 +51,7 @@ int run(const Arguments& args, Io& io) {
   return runBatch(io, kWords, [&](std::string_view line) { return measureOne(*sensor, rng, ideal, line); });
 }
 
-}  // namespace
+}  // namespace sensor_measure_command
 
 const Command kSensorMeasureCommand = {
     "sensor measure", "one laser-line sensor measurement of a seam",
@@ -61,6 +61,6 @@ const Command kSensorMeasureCommand = {
     "Noise and quantisation follow table 3.1 unless --ideal. When Onsheet is false the four\n"
     "features are null. Without --sensor-pose-mm-deg, reads one pose per line from standard\n"
     "input: the poses are then one moving sensor (one noise sequence).",
-    kOptions, run};
+    sensor_measure_command::kOptions, sensor_measure_command::run};
 
 }  // namespace rlw::cli

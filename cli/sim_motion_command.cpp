@@ -15,7 +15,7 @@
 #include "rlw/emulator/motion_figures.hpp"
 
 namespace rlw::cli {
-namespace {
+namespace sim_motion_command {
 
 constexpr std::string_view kWords = "sim motion";
 
@@ -123,7 +123,7 @@ int run(const Arguments& args, Io& io) {
   return kExitOk;
 }
 
-}  // namespace
+}  // namespace sim_motion_command
 
 const Command kSimMotionCommand = {
     "sim motion",
@@ -151,7 +151,7 @@ const Command kSimMotionCommand = {
     "and one row per cycle: time since the start, desired joints and joint speeds, the desired tool\n"
     "pose in the experiment's frame (X-Y-Z Euler), desired tool speeds, measured joints.\n"
     "--svg plots v_mmps and w_degps against t_s (docs/motion.md shows the corner's).",
-    kOptions,
-    run};
+    sim_motion_command::kOptions,
+    sim_motion_command::run};
 
 }  // namespace rlw::cli

@@ -9,7 +9,7 @@
 #include "sync_cell.hpp"
 
 namespace rlw::cli {
-namespace {
+namespace sim_sync_command {
 
 constexpr std::string_view kWords = "sim sync";
 
@@ -66,7 +66,7 @@ int run(const Arguments& args, Io& io) {
   return kExitOk;
 }
 
-}  // namespace
+}  // namespace sim_sync_command
 
 const Command kSimSyncCommand = {
     "sim sync",
@@ -89,7 +89,7 @@ const Command kSimSyncCommand = {
     "results carry their arrival time only; dT is then the (negative) offset from arrival to image,\n"
     "true_delay_ms its true mean, and the residual shows what running without triggers costs.\n"
     "Errors: a bad option exits 2; a sine the robot cannot follow exits 1.",
-    kOptions,
-    run};
+    sim_sync_command::kOptions,
+    sim_sync_command::run};
 
 }  // namespace rlw::cli

@@ -16,7 +16,7 @@
 #include "sync_cell.hpp"
 
 namespace rlw::cli {
-namespace {
+namespace sim_sync_sweep_command {
 
 constexpr std::string_view kWords = "sim sync-sweep";
 
@@ -157,7 +157,7 @@ int run(const Arguments& args, Io& io) {
   return kExitOk;
 }
 
-}  // namespace
+}  // namespace sim_sync_sweep_command
 
 const Command kSimSyncSweepCommand = {
     "sim sync-sweep",
@@ -176,7 +176,7 @@ const Command kSimSyncSweepCommand = {
     "above (thesis fig. 6.14 shows it rising), noisy at low frequency. Progress, one line per\n"
     "frequency, goes to standard error. --svg writes the delays against the frequency (log scale)\n"
     "with the true delay and the true delay plus the link shift. docs/sync.md.",
-    kOptions,
-    run};
+    sim_sync_sweep_command::kOptions,
+    sim_sync_sweep_command::run};
 
 }  // namespace rlw::cli

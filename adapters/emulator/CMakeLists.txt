@@ -16,6 +16,9 @@ if(RLW_BUILD_TESTS)
   file(GLOB RLW_EMULATOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   add_executable(rlw_emulator_tests ${RLW_EMULATOR_TEST_SOURCES}
     ${PROJECT_SOURCE_DIR}/sdk/tests/support/allocation_counter.cpp)
+  # The allocation counter replaces operator new and delete: compiled on its own (sdk/tests).
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/sdk/tests/support/allocation_counter.cpp
+    PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   target_include_directories(rlw_emulator_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/tests/support)
   target_link_libraries(rlw_emulator_tests PRIVATE rlw::emulator GTest::gtest GTest::gtest_main
     rlw_compile_options)

@@ -6,3 +6,5 @@ protobuf_generate(TARGET rlw_proto LANGUAGE cpp PROTOC_OUT_DIR ${CMAKE_CURRENT_B
 target_include_directories(rlw_proto SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>)
 target_link_libraries(rlw_proto PUBLIC protobuf::libprotobuf PRIVATE rlw_generated_options)
 set_target_properties(rlw_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Generated sources are compiled one by one (their file-local names are not meant to meet).
+set_target_properties(rlw_proto PROPERTIES UNITY_BUILD OFF)

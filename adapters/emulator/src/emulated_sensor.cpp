@@ -52,6 +52,11 @@ const char* modeName(SensorMode mode) noexcept {
   return mode == SensorMode::kTriggered ? "triggered" : "free-running";
 }
 
+}  // namespace
+
+// The sensor's queued events; a named namespace, since Impl holds them (-Wsubobject-linkage).
+namespace emulated_sensor_detail {
+
 // A trigger packet on its way to the sensor, or arrived and waiting for the next poll.
 struct Incoming {
   std::uint64_t index = 0;
@@ -86,9 +91,12 @@ void insertOrdered(std::vector<Packet>& queue, Packet&& packet) {
   queue.insert(at, std::move(packet));
 }
 
-}  // namespace
+}  // namespace emulated_sensor_detail
 
 class EmulatedSensor::Impl {
+  using Incoming = emulated_sensor_detail::Incoming;
+  using Started = emulated_sensor_detail::Started;
+  using Packet = emulated_sensor_detail::Packet;
  public:
   Impl(const EmulatedCellConfig& config, const ActualRobotModel& actual)
       : config_(config.sensor),

@@ -11,10 +11,9 @@
 #include "rlw/emulator/emulated_cell.hpp"
 #include "rlw/job/reference_tools.hpp"
 #include "rlw/seam/standard_seam.hpp"
+#include "test_cycle.hpp"
 
 namespace rlw::test {
-
-inline constexpr Nanoseconds kCycleNs = 4'000'000;
 
 inline std::unique_ptr<EmulatedCell> makeCell(
     const EmulatedCellConfig& config = EmulatedCellConfig::defaults(), WallClock& wall = steadyWallClock()) {

@@ -7,10 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include "test_cycle.hpp"
+
 namespace rlw {
 namespace {
 
-constexpr Nanoseconds kCycle = 4'000'000;
+using test::kCycleNs;
 constexpr double kTs = 0.004;
 
 JointVector unitJoint0(double value) {
@@ -21,7 +23,7 @@ JointVector unitJoint0(double value) {
 
 // Runs `cycles` cycles of q_d(t) = 0.5 a t² + v t on joint 0 and returns r − q at the end.
 double errorAfter(const JointControllerConfig& config, double v, double a, int cycles) {
-  JointController servo(config, kCycle, JointVector::Zero());
+  JointController servo(config, kCycleNs, JointVector::Zero());
   for (int k = 1; k <= cycles; ++k) {
     const double t = k * kTs;
     servo.follow(unitJoint0(0.5 * a * t * t + v * t), unitJoint0(a * t + v));
@@ -57,7 +59,7 @@ TEST(JointController, ErrorWhileAcceleratingIsAccelerationOverOmegaSquared) {
 TEST(JointController, AStepIsWellDamped) {
   JointControllerConfig config;
   config.velocity_feedforward = 0.0;
-  JointController servo(config, kCycle, JointVector::Zero());
+  JointController servo(config, kCycleNs, JointVector::Zero());
   double peak = 0.0;
   double at_100ms = 0.0;
   for (int k = 1; k <= 250; ++k) {
@@ -71,7 +73,7 @@ TEST(JointController, AStepIsWellDamped) {
 }
 
 TEST(JointController, TheBrakesHold) {
-  JointController servo(JointControllerConfig{}, kCycle, JointVector::Zero());
+  JointController servo(JointControllerConfig{}, kCycleNs, JointVector::Zero());
   for (int k = 1; k <= 5; ++k) servo.follow(unitJoint0(0.1 * k * kTs), unitJoint0(0.1));
   const JointVector held = servo.position();
   ASSERT_GT(servo.velocity()[0], 0.0);

@@ -7,38 +7,40 @@
 
 #include <gtest/gtest.h>
 
+#include "test_cycle.hpp"
+
 #include "fake_wall_clock.hpp"
 
 namespace rlw {
 namespace {
 
-constexpr Nanoseconds kCycle = 4'000'000;
+using test::kCycleNs;
 
 TEST(SimulatedClock, RefusesBadCyclesAndScales) {
   test::FakeWallClock wall;
   for (const double scale : {-1.0, std::numeric_limits<double>::infinity(), std::nan("")}) {
-    const Result<SimulatedClock> c = SimulatedClock::create(kCycle, scale, wall);
+    const Result<SimulatedClock> c = SimulatedClock::create(kCycleNs, scale, wall);
     ASSERT_FALSE(c.ok()) << scale;
     EXPECT_EQ(c.error().kind(), ErrorKind::kInvalidArgument);
     EXPECT_NE(c.error().message().find("time_scale"), std::string_view::npos);
   }
   EXPECT_FALSE(SimulatedClock::create(0, 1.0, wall).ok());
-  EXPECT_TRUE(SimulatedClock::create(kCycle, 0.0, wall).ok());
+  EXPECT_TRUE(SimulatedClock::create(kCycleNs, 0.0, wall).ok());
 }
 
 TEST(SimulatedClock, CountsWholeCycles) {
   test::FakeWallClock wall;
-  Result<SimulatedClock> c = SimulatedClock::create(kCycle, 0.0, wall);
+  Result<SimulatedClock> c = SimulatedClock::create(kCycleNs, 0.0, wall);
   ASSERT_TRUE(c.ok());
   EXPECT_EQ(c->now(), 0);
   for (int i = 0; i < 7; ++i) c->advance();
   EXPECT_EQ(c->cycle(), 7U);
-  EXPECT_EQ(c->now(), 7 * kCycle);
+  EXPECT_EQ(c->now(), 7 * kCycleNs);
 }
 
 TEST(SimulatedClock, AtScaleZeroTheWallClockDoesNotMatter) {
   test::FakeWallClock wall;
-  Result<SimulatedClock> c = SimulatedClock::create(kCycle, 0.0, wall);
+  Result<SimulatedClock> c = SimulatedClock::create(kCycleNs, 0.0, wall);
   ASSERT_TRUE(c.ok());
   wall.advance(3'600'000'000'000);
   EXPECT_EQ(c->cyclesBehind(), 0U);
@@ -48,7 +50,7 @@ TEST(SimulatedClock, AtScaleZeroTheWallClockDoesNotMatter) {
 
 TEST(SimulatedClock, FollowsTheScaledWallClockInWholeCycles) {
   test::FakeWallClock wall;
-  Result<SimulatedClock> c = SimulatedClock::create(kCycle, 2.0, wall);
+  Result<SimulatedClock> c = SimulatedClock::create(kCycleNs, 2.0, wall);
   ASSERT_TRUE(c.ok());
   EXPECT_EQ(c->cyclesBehind(), 0U);
   // 10.9 ms of wall time at scale 2 is 21.8 ms of simulated time: 5 whole cycles.
@@ -64,7 +66,7 @@ TEST(SimulatedClock, FollowsTheScaledWallClockInWholeCycles) {
 TEST(SimulatedClock, PacesTheNextCycleAgainstTheWallClock) {
   test::FakeWallClock wall;
   const Nanoseconds start = wall.now();
-  Result<SimulatedClock> c = SimulatedClock::create(kCycle, 0.5, wall);
+  Result<SimulatedClock> c = SimulatedClock::create(kCycleNs, 0.5, wall);
   ASSERT_TRUE(c.ok());
   c->advance();
   // The end of cycle 2 is 8 ms of simulated time: 16 ms of wall time at scale 0.5.

@@ -27,42 +27,6 @@ constexpr double kMaxJointStepRad = 0.35;     // a joint turning more between tw
                                               // path passes a singularity of the configuration
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-struct Location {
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-  MotionDescriptor motion;
-  Equipment equipment;
-  double s = 0.0;                                   // path parameter of this location
-  JointVector joints = JointVector::Zero();
-  Eigen::Vector3d tangent = Eigen::Vector3d::Zero();  // dp/ds
-  Eigen::Vector3d rate = Eigen::Vector3d::Zero();     // body angular velocity per unit s
-  bool frozen = false;  // tangent and rate fixed: a segment that uses them has been entered
-};
-
-struct Sample {
-  double s = 0.0;
-  double sigma_lim = 0.0;        // largest ds/dt here
-  double alpha_acc = 0.0;        // largest d(ds/dt)/dt, speeding up
-  double alpha_dec = 0.0;        // largest deceleration, all bounds
-  double alpha_dec_path = 0.0;   // the descriptor's bounds only (scaled for the emergency ramp)
-  double alpha_dec_joint = 0.0;  // the joints' bounds only
-  double beta = 0.0;             // the braking profile: largest ds/dt here that can still slow down in time
-  Eigen::Vector3d rate_s = Eigen::Vector3d::Zero();  // body angular velocity per unit s
-};
-
-struct Segment {
-  CubicSegment position;
-  Eigen::Quaterniond q0 = Eigen::Quaterniond::Identity();
-  Eigen::Quaterniond q1 = Eigen::Quaterniond::Identity();
-  Eigen::Quaterniond a = Eigen::Quaterniond::Identity();  // squad intermediate at the start
-  Eigen::Quaterniond b = Eigen::Quaterniond::Identity();  // and at the end
-  double delta = 1.0;
-  int samples = 2;  // K: samples 0…K at λ = j / K
-  std::array<Sample, kMaxSamplesPerSegment + 1> profile{};
-  int blocked = -1;  // first sample the configuration cannot reach, or −1
-  Error blocked_error{ErrorKind::kInternal, ""};
-};
-
 // The path parameter moves by the trapezoidal rule, s_k+1 = s_k + Ts (σ_k + σ_k+1) / 2, so that a
 // constant deceleration follows the continuous braking curve exactly and the reported joint
 // velocities are consistent with the joint positions (docs/motion.md).
@@ -102,6 +66,42 @@ double endLaw(double d, double sigma, double alpha, double ts) noexcept {
 }  // namespace
 
 class TrajectoryGenerator::Impl {
+  struct Location {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    MotionDescriptor motion;
+    Equipment equipment;
+    double s = 0.0;                                   // path parameter of this location
+    JointVector joints = JointVector::Zero();
+    Eigen::Vector3d tangent = Eigen::Vector3d::Zero();  // dp/ds
+    Eigen::Vector3d rate = Eigen::Vector3d::Zero();     // body angular velocity per unit s
+    bool frozen = false;  // tangent and rate fixed: a segment that uses them has been entered
+  };
+
+  struct Sample {
+    double s = 0.0;
+    double sigma_lim = 0.0;        // largest ds/dt here
+    double alpha_acc = 0.0;        // largest d(ds/dt)/dt, speeding up
+    double alpha_dec = 0.0;        // largest deceleration, all bounds
+    double alpha_dec_path = 0.0;   // the descriptor's bounds only (scaled for the emergency ramp)
+    double alpha_dec_joint = 0.0;  // the joints' bounds only
+    double beta = 0.0;             // the braking profile: largest ds/dt here that can still slow down in time
+    Eigen::Vector3d rate_s = Eigen::Vector3d::Zero();  // body angular velocity per unit s
+  };
+
+  struct Segment {
+    CubicSegment position;
+    Eigen::Quaterniond q0 = Eigen::Quaterniond::Identity();
+    Eigen::Quaterniond q1 = Eigen::Quaterniond::Identity();
+    Eigen::Quaterniond a = Eigen::Quaterniond::Identity();  // squad intermediate at the start
+    Eigen::Quaterniond b = Eigen::Quaterniond::Identity();  // and at the end
+    double delta = 1.0;
+    int samples = 2;  // K: samples 0…K at λ = j / K
+    std::array<Sample, kMaxSamplesPerSegment + 1> profile{};
+    int blocked = -1;  // first sample the configuration cannot reach, or −1
+    Error blocked_error{ErrorKind::kInternal, ""};
+  };
+
  public:
   Impl(const RobotSpec& spec, const TrajectoryGeneratorConfig& config)
       : spec_(spec),

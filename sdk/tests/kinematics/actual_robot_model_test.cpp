@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/random_geometry.hpp"
+
 #include "rlw/core/random.hpp"
 #include "rlw/core/units.hpp"
 #include "rlw/kinematics/actual_robot_model.hpp"
@@ -12,11 +14,7 @@
 namespace rlw {
 namespace {
 
-JointVector randomJointsWithinLimits(Random& rng, const JointLimits& lim) {
-  JointVector q;
-  for (int j = 0; j < kJointCount; ++j) q[j] = rng.uniform(lim.min_rad[j], lim.max_rad[j]);
-  return q;
-}
+using test::randomJointsWithinLimits;
 
 // RMS flange position error of a model against the nominal DGM over random joints.
 double rmsFlangeErrorMm(const ActualRobotModel& model, const RobotSpec& spec) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/random_geometry.hpp"
+
 #include "rlw/core/random.hpp"
 #include "rlw/core/units.hpp"
 #include "rlw/kinematics/dgm.hpp"
@@ -13,11 +15,7 @@
 namespace rlw {
 namespace {
 
-JointVector randomJointsWithinLimits(Random& rng, const JointLimits& lim) {
-  JointVector q;
-  for (int j = 0; j < kJointCount; ++j) q[j] = rng.uniform(lim.min_rad[j], lim.max_rad[j]);
-  return q;
-}
+using test::randomJointsWithinLimits;
 
 double jointDistance(const JointVector& a, const JointVector& b) {
   double worst = 0.0;

@@ -3,13 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/test_cycle.hpp"
+
 #include "rlw/core/units.hpp"
 #include "rlw/motion/joint_move.hpp"
 
 namespace rlw {
 namespace {
 
-constexpr Nanoseconds kCycle = 4'000'000;
+using test::kCycleNs;
 constexpr double kTs = 0.004;
 
 struct MoveRun {
@@ -33,7 +35,7 @@ TEST(JointMove, AllJointsArriveTogetherWithinTheirLimits) {
   JointVector to;
   to << degToRad(90), degToRad(-30), degToRad(45), degToRad(180), degToRad(20), degToRad(-200);
   const JointMotion motion{0.8, 0.6};
-  Result<JointMove> m = JointMove::plan(spec, from, to, motion, kCycle);
+  Result<JointMove> m = JointMove::plan(spec, from, to, motion, kCycleNs);
   ASSERT_TRUE(m.ok());
   const MoveRun r = runToEnd(*m);
   ASSERT_FALSE(r.q.empty());
@@ -64,7 +66,7 @@ TEST(JointMove, TheSlowestJointSetsThePace) {
   JointVector to = JointVector::Zero();
   to[1] = degToRad(100);  // joint 2: 200 deg/s at most
   const JointMotion full{1.0, 1.0};
-  Result<JointMove> m = JointMove::plan(spec, JointVector::Zero(), to, full, kCycle);
+  Result<JointMove> m = JointMove::plan(spec, JointVector::Zero(), to, full, kCycleNs);
   ASSERT_TRUE(m.ok());
   // Trapezoid: 100° at 200 deg/s with 800 deg/s²: 0.25 s up, 0.25 s flat, 0.25 s down.
   EXPECT_NEAR(m->durationS(), 0.75, 1e-9);
@@ -78,7 +80,7 @@ TEST(JointMove, StopDeceleratesAlongTheMoveAndEndsBeforeTheTarget) {
   const RobotSpec spec = RobotSpec::rx90();
   JointVector to = JointVector::Zero();
   to[0] = degToRad(120);
-  Result<JointMove> m = JointMove::plan(spec, JointVector::Zero(), to, JointMotion{0.5, 0.5}, kCycle);
+  Result<JointMove> m = JointMove::plan(spec, JointVector::Zero(), to, JointMotion{0.5, 0.5}, kCycleNs);
   ASSERT_TRUE(m.ok());
   JointVector qd;
   for (int k = 0; k < 100; ++k) m->next(qd);
@@ -101,14 +103,14 @@ TEST(JointMove, RefusesTargetsOutOfRangeAndBadScales) {
   const RobotSpec spec = RobotSpec::rx90();
   JointVector to = JointVector::Zero();
   to[4] = degToRad(130);  // joint 5 reaches +120°
-  const Result<JointMove> out_of_range = JointMove::plan(spec, JointVector::Zero(), to, JointMotion{}, kCycle);
+  const Result<JointMove> out_of_range = JointMove::plan(spec, JointVector::Zero(), to, JointMotion{}, kCycleNs);
   ASSERT_FALSE(out_of_range.ok());
   EXPECT_EQ(out_of_range.error().kind(), ErrorKind::kJointLimit);
   EXPECT_NE(out_of_range.error().message().find("joint 5"), std::string_view::npos);
-  EXPECT_EQ(JointMove::plan(spec, JointVector::Zero(), JointVector::Zero(), JointMotion{1.5, 0.5}, kCycle).error().kind(),
+  EXPECT_EQ(JointMove::plan(spec, JointVector::Zero(), JointVector::Zero(), JointMotion{1.5, 0.5}, kCycleNs).error().kind(),
             ErrorKind::kInvalidArgument);
   // A move to where the robot is: done at once.
-  Result<JointMove> none = JointMove::plan(spec, JointVector::Zero(), JointVector::Zero(), JointMotion{}, kCycle);
+  Result<JointMove> none = JointMove::plan(spec, JointVector::Zero(), JointVector::Zero(), JointMotion{}, kCycleNs);
   ASSERT_TRUE(none.ok());
   EXPECT_TRUE(none->done());
 }

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "seam_test_support.hpp"
+
 #include "rlw/core/random.hpp"
 #include "rlw/core/units.hpp"
 #include "rlw/seam/plane_intersection.hpp"
@@ -15,11 +17,7 @@
 namespace rlw {
 namespace {
 
-StandardSeamParameters inProductFrame() {
-  StandardSeamParameters p;
-  p.T_B_H = Pose::identity();
-  return p;
-}
+using test::inProductFrame;
 
 SeamModel standard(StandardSeam kind, const StandardSeamParameters& p) {
   Result<SeamModel> seam = makeStandardSeam(kind, p);

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "seam_test_support.hpp"
+
 #include "rlw/core/units.hpp"
 #include "rlw/seam/standard_seam.hpp"
 
@@ -16,11 +18,7 @@ constexpr std::array<StandardSeam, 5> kAllSeams = {StandardSeam::kLine, Standard
                                                    StandardSeam::kSine, StandardSeam::kCurved,
                                                    StandardSeam::kCurvedSine};
 
-StandardSeamParameters inProductFrame() {
-  StandardSeamParameters p;
-  p.T_B_H = Pose::identity();
-  return p;
-}
+using test::inProductFrame;
 
 std::vector<SeamBasePoint> points(StandardSeam kind, const StandardSeamParameters& p) {
   Result<std::vector<SeamBasePoint>> result = standardSeamPoints(kind, p);

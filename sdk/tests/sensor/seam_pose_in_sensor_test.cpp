@@ -14,10 +14,10 @@
 namespace rlw {
 namespace {
 
-const LaserLineSensorSpec kSpec = LaserLineSensorSpec::falldorfS5A();
+const LaserLineSensorSpec kS5A = LaserLineSensorSpec::falldorfS5A();
 
 TEST(SensorPose, TiltInvertsTheLineAngle) {
-  const double alpha = kSpec.diode_angle_rad;
+  const double alpha = kS5A.diode_angle_rad;
   for (double theta = -1.5; theta <= 1.5; theta += 0.01) {
     const double srx = std::atan(std::tan(alpha) * std::tan(theta));
     ASSERT_NEAR(surfaceTiltFromLineAngle(srx, alpha), theta, 1e-12);
@@ -33,15 +33,15 @@ TEST(SensorPose, ReproducesTheSeamFrameOfATiltedAlignedSeam) {
         SeamModel::create({{Eigen::Vector3d(-100, 0, 0), normal}, {Eigen::Vector3d(100, 0, 0), normal}});
     ASSERT_TRUE(line.ok());
     const auto seam = std::make_shared<const SeamModel>(std::move(line).value());
-    Result<LaserLineSensorModel> sensor = LaserLineSensorModel::create(kSpec, seam);
+    Result<LaserLineSensorModel> sensor = LaserLineSensorModel::create(kS5A, seam);
     ASSERT_TRUE(sensor.ok());
     const Pose T_S_G_true =
-        Pose::translation(1.5 * std::tan(kSpec.diode_angle_rad), -3.0, 1.5) * Pose::rotX(theta);
+        Pose::translation(1.5 * std::tan(kS5A.diode_angle_rad), -3.0, 1.5) * Pose::rotX(theta);
     const Pose T_F_S = Pose::translation(10, 0, 0) * Pose::rotX(theta) * T_S_G_true.inverse();
     const SensorFeatures f = sensor->measureNominal(T_F_S);
     ASSERT_TRUE(f.onsheet);
 
-    const Pose T_F_G = T_F_S * seamPoseInSensor(f, kSpec);
+    const Pose T_F_G = T_F_S * seamPoseInSensor(f, kS5A);
     const PlaneIntersection& hit = sensor->lastIntersection();
     EXPECT_LT((T_F_G.position() - hit.point_mm).norm(), 1e-9);
     EXPECT_TRUE(T_F_G.isApprox(seam->frame(hit.location), 1e-9, 1e-9)) << theta_deg;
@@ -55,7 +55,7 @@ TEST(SensorPose, PutsTheSeamPointBackWhereTheDiodePlaneCutsTheSeam) {
   Result<SeamModel> curved = makeStandardSeam(StandardSeam::kCurvedSine, {});
   ASSERT_TRUE(curved.ok());
   const auto seam = std::make_shared<const SeamModel>(std::move(curved).value());
-  Result<LaserLineSensorModel> sensor = LaserLineSensorModel::create(kSpec, seam);
+  Result<LaserLineSensorModel> sensor = LaserLineSensorModel::create(kS5A, seam);
   ASSERT_TRUE(sensor.ok());
   Random rng(31);
   int onsheet = 0;
@@ -70,9 +70,9 @@ TEST(SensorPose, PutsTheSeamPointBackWhereTheDiodePlaneCutsTheSeam) {
     if (!f.onsheet) continue;
     ++onsheet;
     const PlaneIntersection& hit = sensor->lastIntersection();
-    ASSERT_LT((T_F_S * seamPoseInSensor(f, kSpec)).distanceTo(Pose::translation(hit.point_mm)), 1e-9);
+    ASSERT_LT((T_F_S * seamPoseInSensor(f, kS5A)).distanceTo(Pose::translation(hit.point_mm)), 1e-9);
     // Eq. 3.11, to the intersection tolerance: |s_x cos α − s_z sin α| < 1e-9 mm.
-    ASSERT_NEAR(f.sx_mm, f.sz_mm * std::tan(kSpec.diode_angle_rad), 1e-9 / std::cos(kSpec.diode_angle_rad));
+    ASSERT_NEAR(f.sx_mm, f.sz_mm * std::tan(kS5A.diode_angle_rad), 1e-9 / std::cos(kS5A.diode_angle_rad));
     ASSERT_LT((seam->position(hit.location) - hit.point_mm).norm(), 1e-12);
   }
   EXPECT_GT(onsheet, 1000);

@@ -6,6 +6,7 @@
 
 #include "rlw/core/random.hpp"
 #include "rlw/geometry/pose.hpp"
+#include "rlw/kinematics/joint_limits.hpp"
 
 namespace rlw::test {
 
@@ -23,6 +24,13 @@ inline Pose randomPose(Random& rng, double extent_mm = 1000.0) {
   return {Eigen::Vector3d(rng.uniform(-extent_mm, extent_mm), rng.uniform(-extent_mm, extent_mm),
                           rng.uniform(-extent_mm, extent_mm)),
           randomQuaternion(rng)};
+}
+
+/// Joints drawn uniformly within the limits.
+inline JointVector randomJointsWithinLimits(Random& rng, const JointLimits& lim) {
+  JointVector q;
+  for (int j = 0; j < kJointCount; ++j) q[j] = rng.uniform(lim.min_rad[j], lim.max_rad[j]);
+  return q;
 }
 
 }  // namespace rlw::test

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/test_cycle.hpp"
+
 #include "../support/allocation_counter.hpp"
 #include "rlw/core/units.hpp"
 #include "rlw/job/reference_tools.hpp"
@@ -17,7 +19,7 @@
 namespace rlw {
 namespace {
 
-constexpr Nanoseconds kCycle = 4'000'000;
+using test::kCycleNs;
 
 // A robot whose joints sweep smoothly: q(t) = q0 + A sin(ω t) on joint 1 (so that the sensor moves
 // across the seam).
@@ -64,7 +66,7 @@ struct Fixture {
   JointSample sample(std::uint64_t k) {
     JointSample s;
     s.cycle = k;
-    s.t_ns = static_cast<Nanoseconds>(k) * kCycle;
+    s.t_ns = static_cast<Nanoseconds>(k) * kCycleNs;
     s.q_measured_rad = s.q_desired_rad = motion.at(s.t_ns);
     return s;
   }
