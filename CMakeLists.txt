@@ -20,6 +20,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(Protobuf REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)  # TLS of the wire protocol (rlw::remote)
 
 # GoogleTest is not only for the tests: the conformance suites are googletest tests compiled into
 # rlw::conformance, which the `rlw` tool runs.

@@ -61,6 +61,13 @@ Status EmulatedLaser::setPower(double watts) {
 Status EmulatedLaser::fire(bool on) {
   cell_->catchUp();
   if (!on) {
+    // Off means off: a path's light too, until its equipment switches the laser off and on again
+    // (how a server stops the light at once when the robot's owner is lost).
+    if (path_firing_) {
+      path_blocked_ = true;
+      path_firing_ = false;
+      last_error_ = Error(ErrorKind::kRefused, "the laser was switched off (fire(false)) during the path");
+    }
     manual_firing_ = false;
     return {};
   }

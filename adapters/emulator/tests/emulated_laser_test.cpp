@@ -274,6 +274,28 @@ TEST(LaserPath, AnInterlockStopsTheWeldAtOnceAndItStaysOffUntilThePathSwitchesAg
   EXPECT_NE(s.last_error->message().find("door"), std::string_view::npos);
 }
 
+TEST(LaserPath, FireOffStopsAPathWeldAtOnceAndItStaysOffUntilThePathSwitchesAgain) {
+  auto cell = makeCell();
+  bool switched_off = false;
+  Nanoseconds off_at = 0;
+  const Weld w = weldLine(*cell, [&](double x) {
+    if (!switched_off && x > 80.0) {
+      ASSERT_TRUE(laserStatus(*cell).firing);
+      ASSERT_TRUE(cell->laser().fire(false).ok());
+      switched_off = true;
+      off_at = cell->now();
+      EXPECT_FALSE(laserStatus(*cell).firing);
+      EXPECT_TRUE(statusOf(cell->robot()).moving);  // the robot carries on, without light
+    }
+  });
+  ASSERT_TRUE(switched_off);
+  ASSERT_FALSE(w.record.empty());
+  EXPECT_EQ(w.record.back().t_ns, off_at);  // nothing after, though the point at 100 mm asks for 2000 W
+  const LaserStatus s = laserStatus(*cell);
+  ASSERT_TRUE(s.last_error.has_value());
+  EXPECT_NE(s.last_error->message().find("switched off"), std::string_view::npos);
+}
+
 TEST(LaserPath, APathThatAsksForLightBehindAnOpenDoorGetsNone) {
   auto cell = makeCell();
   cell->setDoorClosed(false);

@@ -13,6 +13,10 @@ Pose::Pose(const Eigen::Vector3d& position_mm, const Eigen::Quaterniond& orienta
 Pose::Pose(const Eigen::Vector3d& position_mm, const Eigen::Matrix3d& rotation) noexcept
     : position_(position_mm), orientation_(quaternionFromRotation(rotation)) {}  // already unit
 
+Pose Pose::fromUnitQuaternion(const Eigen::Vector3d& position_mm, const Eigen::Quaterniond& unit) noexcept {
+  return {Exact{}, position_mm, unit};
+}
+
 Pose Pose::translation(double x_mm, double y_mm, double z_mm) noexcept {
   return {Eigen::Vector3d(x_mm, y_mm, z_mm), Eigen::Quaterniond::Identity()};
 }

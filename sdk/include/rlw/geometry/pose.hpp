@@ -20,6 +20,9 @@ class Pose {
   Pose(const Eigen::Vector3d& position_mm, const Eigen::Quaterniond& orientation) noexcept;
   /// A position and a rotation matrix (must be a rotation matrix).
   Pose(const Eigen::Vector3d& position_mm, const Eigen::Matrix3d& rotation) noexcept;
+  /// A position and a quaternion kept bit for bit, not normalised again: for a pose rebuilt from
+  /// its own components (the wire protocol sends a pose exactly). `unit` must be of unit length.
+  static Pose fromUnitQuaternion(const Eigen::Vector3d& position_mm, const Eigen::Quaterniond& unit) noexcept;
 
   static Pose identity() noexcept { return {}; }
   /// Trans(x, y, z) of eq. B.13.
@@ -66,6 +69,10 @@ class Pose {
   bool isApprox(const Pose& other, double tol_mm = 1e-9, double tol_rad = 1e-12) const noexcept;
 
  private:
+  struct Exact {};
+  Pose(Exact, const Eigen::Vector3d& position_mm, const Eigen::Quaterniond& unit) noexcept
+      : position_(position_mm), orientation_(unit) {}
+
   Eigen::Vector3d position_;
   Eigen::Quaterniond orientation_;
 };

@@ -35,7 +35,9 @@ class ILaser {
   virtual Status setPilot(bool on) = 0;
   /// kInvalidArgument outside [0, max_power_w].
   virtual Status setPower(double watts) = 0;
-  /// Manual firing. kRefused with an open interlock or no station selected.
+  /// Manual firing. kRefused with an open interlock or no station selected. fire(false) switches
+  /// the light off at once, also a path's: the path gets no light until its equipment switches the
+  /// laser off and on again (as after an interlock).
   virtual Status fire(bool on) = 0;
 };
 

@@ -1,0 +1,137 @@
+// trigger_link.cpp — the trigger datagram of thesis 6.5.1 over UDP (rlw/remote/trigger_link.hpp).
+#include "rlw/remote/trigger_link.hpp"
+
+#include <array>
+#include <charconv>
+
+#include <asio.hpp>
+#include <fmt/format.h>
+
+#include "rlw/protocol/v1/trigger.pb.h"
+#include "rlw/remote/protocol_version.hpp"
+
+namespace rlw::remote {
+
+using asio::ip::udp;
+namespace wire = ::rlw::protocol::v1;
+
+std::string encodeTriggerDatagram(const TriggerEvent& trigger) {
+  wire::TriggerDatagram d;
+  d.set_protocol_major(kProtocolVersion.major);
+  d.set_index(trigger.index);
+  d.set_t_ns(trigger.t_ns);
+  return d.SerializeAsString();
+}
+
+Result<TriggerEvent> decodeTriggerDatagram(std::span<const std::uint8_t> datagram) {
+  wire::TriggerDatagram d;
+  if (datagram.empty() || !d.ParseFromArray(datagram.data(), static_cast<int>(datagram.size()))) {
+    return Error::format(ErrorKind::kParse, "a datagram of {} bytes that is not a trigger", datagram.size());
+  }
+  if (d.protocol_major() != kProtocolVersion.major) {
+    return Error::format(ErrorKind::kUnsupported, "a trigger of RLW protocol {}, this receiver speaks {}",
+                         d.protocol_major(), kProtocolVersion.toString());
+  }
+  return TriggerEvent{d.index(), d.t_ns()};
+}
+
+struct TriggerSender::Impl {
+  asio::io_context io;
+  udp::socket socket{io};
+  udp::endpoint destination;
+};
+
+TriggerSender::TriggerSender(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
+TriggerSender::~TriggerSender() = default;
+
+Result<std::unique_ptr<TriggerSender>> TriggerSender::open(std::string_view destination) {
+  const std::size_t colon = destination.rfind(':');
+  unsigned port = 0;
+  const char* const end = destination.data() + destination.size();
+  if (colon == std::string_view::npos || colon == 0 ||
+      std::from_chars(destination.data() + colon + 1, end, port).ptr != end || port == 0 || port > 65535) {
+    return Error::format(ErrorKind::kInvalidArgument, "'{}' is not a trigger destination: write HOST:PORT", destination);
+  }
+  std::string host(destination.substr(0, colon));
+  if (host.size() > 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
+  auto impl = std::make_unique<Impl>();
+  asio::error_code ec;
+  udp::resolver resolver(impl->io);
+  const udp::resolver::results_type found = resolver.resolve(host, std::to_string(port), ec);
+  if (ec || found.empty()) return Error::format(ErrorKind::kIo, "cannot resolve '{}': {}", host, ec.message());
+  impl->destination = *found.begin();
+  impl->socket.open(impl->destination.protocol(), ec);
+  if (!ec) impl->socket.non_blocking(true, ec);
+  if (ec) return Error::format(ErrorKind::kIo, "cannot open a UDP socket: {}", ec.message());
+  return std::unique_ptr<TriggerSender>(new TriggerSender(std::move(impl)));
+}
+
+Status TriggerSender::send(const TriggerEvent& trigger) {
+  const std::string datagram = encodeTriggerDatagram(trigger);
+  asio::error_code ec;
+  impl_->socket.send_to(asio::buffer(datagram), impl_->destination, 0, ec);
+  if (ec) return Error::format(ErrorKind::kIo, "trigger {} not sent: {}", trigger.index, ec.message());
+  return {};
+}
+
+struct TriggerReceiver::Impl {
+  asio::io_context io;
+  udp::socket socket{io};
+  std::uint64_t malformed = 0;
+  std::array<std::uint8_t, 2048> buffer{};
+};
+
+TriggerReceiver::TriggerReceiver(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
+TriggerReceiver::~TriggerReceiver() = default;
+
+Result<std::unique_ptr<TriggerReceiver>> TriggerReceiver::open(std::string_view host, std::uint16_t port) {
+  auto impl = std::make_unique<Impl>();
+  asio::error_code ec;
+  const asio::ip::address address = asio::ip::make_address(std::string(host), ec);
+  if (ec) return Error::format(ErrorKind::kInvalidArgument, "'{}' is not an address to listen on", host);
+  const udp::endpoint endpoint(address, port);
+  impl->socket.open(endpoint.protocol(), ec);
+  if (!ec) impl->socket.bind(endpoint, ec);
+  if (ec) return Error::format(ErrorKind::kIo, "cannot listen for triggers on {} port {}: {}", host, port, ec.message());
+  return std::unique_ptr<TriggerReceiver>(new TriggerReceiver(std::move(impl)));
+}
+
+std::uint16_t TriggerReceiver::port() const noexcept {
+  asio::error_code ec;
+  return impl_->socket.local_endpoint(ec).port();
+}
+
+std::uint64_t TriggerReceiver::malformed() const noexcept { return impl_->malformed; }
+
+Result<std::optional<TriggerEvent>> TriggerReceiver::receive(std::chrono::milliseconds timeout) {
+  Impl& impl = *impl_;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    bool done = false;
+    asio::error_code result;
+    std::size_t size = 0;
+    udp::endpoint from;
+    impl.socket.async_receive_from(asio::buffer(impl.buffer), from, [&](const asio::error_code& ec, std::size_t n) {
+      done = true;
+      result = ec;
+      size = n;
+    });
+    impl.io.restart();
+    while (!done && impl.io.run_one_until(deadline) != 0) {
+    }
+    if (!done) {
+      asio::error_code ignored;
+      impl.socket.cancel(ignored);
+      impl.io.restart();
+      while (!done && impl.io.run_one() != 0) {
+      }
+      return std::optional<TriggerEvent>();
+    }
+    if (result) return Error::format(ErrorKind::kIo, "receiving a trigger failed: {}", result.message());
+    const Result<TriggerEvent> trigger = decodeTriggerDatagram(std::span<const std::uint8_t>(impl.buffer.data(), size));
+    if (trigger.ok()) return std::optional<TriggerEvent>(*trigger);
+    ++impl.malformed;
+  }
+}
+
+}  // namespace rlw::remote
