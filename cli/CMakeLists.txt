@@ -4,7 +4,8 @@ file(GLOB RLW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM RLW_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(rlw_cli STATIC ${RLW_CLI_SOURCES})
 target_include_directories(rlw_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rlw_cli PUBLIC rlw::sdk rlw::emulator rlw::conformance rlw::conformance_adapters PRIVATE rlw_compile_options)
+target_link_libraries(rlw_cli PUBLIC rlw::sdk rlw::emulator rlw::remote rlw::conformance rlw::conformance_adapters
+                      rlw::conformance_remote PRIVATE rlw_compile_options)
 
 add_executable(rlw main.cpp)
 target_link_libraries(rlw PRIVATE rlw_cli rlw_compile_options)

@@ -54,5 +54,6 @@ extern const Command kConformanceCommand;
 extern const Command kSimMotionCommand;
 extern const Command kSimSyncCommand;
 extern const Command kSimSyncSweepCommand;
+extern const Command kServeCommand;
 
 }  // namespace rlw::cli

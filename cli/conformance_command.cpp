@@ -14,8 +14,11 @@
 #include "rlw/conformance/certificate_json.hpp"
 #include "rlw/conformance/junit_xml.hpp"
 #include "rlw/conformance/profile.hpp"
+#include "rlw/conformance/remote_target.hpp"
 #include "rlw/conformance/report_summary.hpp"
 #include "rlw/conformance/runner.hpp"
+#include "rlw/remote/address.hpp"
+#include "rlw/remote/token.hpp"
 
 namespace rlw::cli {
 namespace conformance_command {
@@ -23,8 +26,12 @@ namespace conformance_command {
 constexpr std::string_view kWords = "conformance";
 
 constexpr OptionSpec kOptions[] = {
-    {"robot", true, "the robot adapters to certify, comma-separated (--list names them)"},
-    {"sensor", true, "the sensor adapters on them, comma-separated, for the cell profiles (Cell.Sync)"},
+    {"robot", true,
+     "the robot adapters to certify, comma-separated (--list names them), or a server: tcp://HOST:PORT"},
+    {"sensor", true,
+     "the sensor adapters on them, comma-separated, for the cell profiles (Cell.Sync), or the sensor's server"},
+    {"token-file", true, "the token the servers need (a file; for --robot tcp://...)"},
+    {"tls-ca", true, "the certificate a tls://... server's must be or be signed by (PEM)"},
     {"profile", true, "the profiles to run, comma-separated (default: all; --list names them)"},
     {"junit", true, "also write JUnit XML to this file"},
     {"json", true, "write the JSON certificate to this file instead of standard output"},
@@ -76,12 +83,54 @@ int list(Io& io) {
   return kExitOk;
 }
 
+// --robot tcp://HOST:PORT [--sensor tcp://HOST:PORT]: the adapter "remote" at those servers.
+Status useServers(const Arguments& args, conformance::RunOptions& options) {
+  const auto isAddress = [](const std::string& name) { return remote::Address::looksLikeAddress(name); };
+  const bool robot_server = std::any_of(options.adapters.begin(), options.adapters.end(), isAddress);
+  const bool sensor_server = std::any_of(options.sensors.begin(), options.sensors.end(), isAddress);
+  const bool named_remote =
+      std::find(options.adapters.begin(), options.adapters.end(), conformance::kRemoteAdapter) != options.adapters.end();
+  if (!robot_server && (sensor_server || named_remote)) {
+    return Error(ErrorKind::kInvalidArgument,
+                 "a served cell is named by its servers' addresses: --robot tcp://HOST:PORT [--sensor tcp://HOST:PORT]");
+  }
+  if (!robot_server) return {};
+  if (options.adapters.size() != 1 || options.sensors.size() > 1 || (!options.sensors.empty() && !sensor_server)) {
+    return Error(ErrorKind::kInvalidArgument,
+                 "give one robot server (--robot tcp://HOST:PORT) and at most one sensor server (--sensor tcp://HOST:PORT)");
+  }
+  conformance::RemoteTarget target;
+  for (const std::string& address : {options.adapters.front(), options.sensors.empty() ? std::string() : options.sensors.front()}) {
+    if (address.empty()) continue;
+    if (const Result<remote::Address> parsed = remote::Address::parse(address); !parsed.ok()) return parsed.error();
+  }
+  target.robot_address = options.adapters.front();
+  target.sensor_address = options.sensors.empty() ? std::string() : options.sensors.front();
+  if (const auto file = args.value("token-file")) {
+    const Result<std::string> token = remote::readTokenFile(*file);
+    if (!token.ok()) return token.error();
+    target.options.token = *token;
+  }
+  target.options.tls_ca_file = args.value("tls-ca").value_or("");
+  conformance::setRemoteTarget(target);
+  options.adapters = {std::string(conformance::kRemoteAdapter)};
+  if (!options.sensors.empty()) options.sensors = {std::string(conformance::kRemoteAdapter)};
+  return {};
+}
+
 int run(const Arguments& args, Io& io) {
   if (args.has("list")) return list(io);
   conformance::RunOptions options;
   options.adapters = names(args.value("robot").value_or(""));
   options.profiles = names(args.value("profile").value_or(""));
   options.sensors = names(args.value("sensor").value_or(""));
+  if (const Status servers = useServers(args, options); !servers.ok()) {
+    return reportError(io, kWords, servers.error(), servers.error().kind() != ErrorKind::kIo);
+  }
+  // The servers are this run's only: a later run in this process (a test binary) starts without.
+  struct ForgetServers {
+    ~ForgetServers() { conformance::setRemoteTarget({}); }
+  } forget;
   const Result<conformance::ConformanceReport> report = conformance::runConformance(options);
   if (!report.ok()) {
     const ErrorKind kind = report.error().kind();
@@ -111,7 +160,8 @@ const Command kConformanceCommand = {
     "conformance",
     "certify robot (and sensor) adapters: conformance_command::run the conformance profiles, write the certificate",
     "rlw conformance --robot NAME[,NAME...] [--sensor NAME[,NAME...]] [--profile NAME[,NAME...]]\n"
-    "                [--junit FILE] [--json FILE] | --list",
+    "                [--junit FILE] [--json FILE] | --list\n"
+    "rlw conformance --robot tcp://HOST:PORT [--sensor tcp://HOST:PORT] [--token-file F] [--tls-ca F] ...",
     "Runs the conformance profiles against the adapters this build certifies, each check on a fresh\n"
     "robot (or cell), with googletest in a child of this process. The robot profiles (Robot.Motion)\n"
     "need --robot; the cell profiles (Cell.Sync) test a robot with a sensor on it and need --sensor\n"
@@ -122,7 +172,11 @@ const Command kConformanceCommand = {
     "writes JUnit XML to --junit FILE. Exit code 0 when every check passed or was skipped, 1 when\n"
     "one failed, 2 for an unknown robot, sensor or profile, or a cell profile without --sensor.\n"
     "--list prints {\"robots\":[...],\"sensors\":[...],\"profiles\":[{\"name\",\"description\",\n"
-    "\"needs_sensor\",\"checks\"}]}. Checks, figures and thresholds: docs/conformance.md.",
+    "\"needs_sensor\",\"checks\"}]}. Checks, figures and thresholds: docs/conformance.md.\n"
+    "With server addresses the adapter is \"remote\": the checks run against a server of the RLW wire\n"
+    "protocol in another process (rlw serve, a vendor's runtime), no adapter code compiled in; a\n"
+    "test cell (rlw serve --cell emulator) makes a fresh cell for every check, a real one skips the\n"
+    "checks that need that (docs/protocol.md).",
     conformance_command::kOptions,
     conformance_command::run};
 

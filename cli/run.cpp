@@ -14,7 +14,7 @@ std::span<const Command* const> commands() {
   static const Command* const kAll[] = {&kKinFkCommand, &kKinIkCommand, &kSeamPointsCommand,
                                         &kSensorMeasureCommand, &kDemoCommand,
                                         &kConformanceCommand, &kSimMotionCommand,
-                                        &kSimSyncCommand, &kSimSyncSweepCommand};
+                                        &kSimSyncCommand, &kSimSyncSweepCommand, &kServeCommand};
   return kAll;
 }
 

@@ -42,3 +42,15 @@ target_link_libraries(rlw_conformance_adapters INTERFACE
 if(RLW_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# rlw::conformance_remote — the adapter "remote": the suites against a server of the RLW wire
+# protocol in another process (rlw/conformance/remote_target.hpp). Its own library, so that
+# rlw::conformance depends on the interfaces only; linked whole, like the registrations.
+add_library(rlw_conformance_remote_archive STATIC ${CMAKE_CURRENT_SOURCE_DIR}/remote/remote_adapter.cpp)
+target_include_directories(rlw_conformance_remote_archive PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/remote/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(rlw_conformance_remote_archive PUBLIC rlw::conformance rlw::remote PRIVATE rlw_compile_options)
+add_library(rlw_conformance_remote INTERFACE)
+add_library(rlw::conformance_remote ALIAS rlw_conformance_remote)
+target_link_libraries(rlw_conformance_remote INTERFACE
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,rlw_conformance_remote_archive>")

@@ -2,5 +2,10 @@
 file(GLOB RLW_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(rlw_tool_tests ${RLW_CLI_TEST_SOURCES})
 target_link_libraries(rlw_tool_tests PRIVATE rlw_cli protobuf::libprotobuf GTest::gtest GTest::gtest_main rlw_compile_options)
-add_test(NAME rlw_tool_tests COMMAND rlw_tool_tests --gtest_brief=1)
+# `rlw serve` runs as a separate process in the tests (serve_command_test.cpp).
+target_compile_definitions(rlw_tool_tests PRIVATE RLW_TOOL_PATH="$<TARGET_FILE:rlw>")
+add_dependencies(rlw_tool_tests rlw)
+# The suites of the adapter "remote" are registered in this binary too (rlw_cli links them); run on
+# their own they have no server and skip: they run here through `rlw conformance --robot tcp://...`.
+add_test(NAME rlw_tool_tests COMMAND rlw_tool_tests --gtest_brief=1 --gtest_filter=-remote/*)
 set_tests_properties(rlw_tool_tests PROPERTIES TIMEOUT 600)

@@ -121,7 +121,7 @@ TEST(Conformance, UnknownNamesAreUsageErrorsListingWhatIsAllowed) {
   EXPECT_EQ(robot.code, 2);
   EXPECT_TRUE(robot.out.empty());
   EXPECT_EQ(robot.err,
-            "rlw conformance: not_found: unknown robot adapter 'acme'; this build certifies: emulator\n");
+            "rlw conformance: not_found: unknown robot adapter 'acme'; this build certifies: emulator, remote\n");
   const Outcome profile = runRlw({"conformance", "--robot", "emulator", "--profile", "Robot.Dance"});
   EXPECT_EQ(profile.code, 2);
   EXPECT_EQ(
@@ -131,18 +131,18 @@ TEST(Conformance, UnknownNamesAreUsageErrorsListingWhatIsAllowed) {
   EXPECT_EQ(sensor.code, 2);
   EXPECT_EQ(
       sensor.err,
-      "rlw conformance: not_found: unknown sensor adapter 'falldorf'; this build certifies: emulator\n");
+      "rlw conformance: not_found: unknown sensor adapter 'falldorf'; this build certifies: emulator, remote\n");
   const Outcome cell = runRlw({"conformance", "--robot", "emulator", "--profile", "Cell.Sync"});
   EXPECT_EQ(cell.code, 2);
   EXPECT_TRUE(cell.out.empty());
   EXPECT_EQ(
       cell.err,
       "rlw conformance: invalid_argument: the profile Cell.Sync tests a robot with a sensor on it: choose a "
-      "sensor adapter too; this build certifies: emulator\n");
+      "sensor adapter too; this build certifies: emulator, remote\n");
   const Outcome none = runRlw({"conformance"});
   EXPECT_EQ(none.code, 2);
   EXPECT_EQ(none.err,
-            "rlw conformance: invalid_argument: choose a robot adapter; this build certifies: emulator\n");
+            "rlw conformance: invalid_argument: choose a robot adapter; this build certifies: emulator, remote\n");
 }
 
 }  // namespace

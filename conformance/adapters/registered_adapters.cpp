@@ -3,7 +3,6 @@
 // in the registration file). Each instantiates the abstract suites under the adapter's name, which
 // `rlw conformance --robot NAME [--sensor NAME]` selects (docs/conformance.md, "Certifying an
 // adapter").
-#include <algorithm>
 #include <memory>
 
 #include "rlw/conformance/cell_sync_suite.hpp"
@@ -31,46 +30,36 @@ Result<RobotUnderTest> makeEmulatedCell(const RobotSpec& arm) {
   return robot;
 }
 
-// The truth of the latest acquisition whose result carries `index` (a free-running run after a
-// triggered one numbers its images from 0 again).
+// The truth of the image behind a result index, as the checks want it.
 std::optional<KnownAcquisition> knownAcquisition(EmulatedCell& cell, std::uint64_t index) {
-  const std::span<const AcquisitionTruth> all = cell.acquisitions();
-  const auto it = std::find_if(all.rbegin(), all.rend(),
-                               [&](const AcquisitionTruth& a) { return a.trigger_index == index; });
-  if (it == all.rend()) return std::nullopt;
-  return KnownAcquisition{it->t_acquisition_ns, it->ideal_features};
+  const std::optional<AcquisitionTruth> a = cell.latestAcquisition(index);
+  if (!a) return std::nullopt;
+  return KnownAcquisition{a->t_acquisition_ns, a->ideal_features};
 }
 
-// The emulated cell with its emulated sensor over the first seam of the scene (the standard line
-// seam), under the conditions: the mean delay set through the sensor's fixed latency, the loss
-// through its faults.
+// The emulated cell with its emulated sensor over the middle of the first seam of the scene (the
+// standard line seam), under the conditions: the mean delay set through the sensor's fixed
+// latency, the loss through its faults.
 Result<CellUnderTest> makeEmulatedSyncCell(const RobotSpec& arm, const CellConditions& conditions) {
   EmulatedCellConfig config = EmulatedCellConfig::defaults();
   config.robot = arm;
-  EmulatedSensorTiming& timing = config.sensor.timing;
   if (conditions.delay_ms) {
-    const double others_ms = timing.meanDelayMs() - timing.fixed_latency_ms;
-    timing.fixed_latency_ms = *conditions.delay_ms - others_ms;
-    if (const Status valid = timing.validate(); !valid) {
-      return Error::format(
-          ErrorKind::kUnsupported,
-          "the emulated sensor's mean delay is its fixed latency (0 to 100 ms) plus {:.3f} ms: a "
-          "delay of {} ms is out of its range",
-          others_ms, *conditions.delay_ms);
+    if (const Status set = config.sensor.timing.setMeanDelayMs(*conditions.delay_ms); !set) {
+      return Error(ErrorKind::kUnsupported, set.error().message());
     }
   }
   config.sensor.faults.loss_fraction = conditions.loss_fraction;
-  if (config.seams.empty()) return Error(ErrorKind::kInternal, "the emulated cell's scene has no seam");
   Result<std::unique_ptr<EmulatedCell>> made = EmulatedCell::create(config);
   if (!made.ok()) return made.error();
   const std::shared_ptr<EmulatedCell> cell(std::move(*made));
-  const SeamModel& seam = cell->config().seams.front();
+  const Result<Pose> start = cell->firstSeamMidpoint();
+  if (!start.ok()) return Error(ErrorKind::kInternal, start.error().message());
   CellUnderTest out;
   out.robot = &cell->robot();
   out.sensor = &cell->sensor();
   out.clock = cell.get();
   out.sensor_tool = Tool{"sensor", cell->config().T_N_S};
-  out.T_B_S_start = seam.frame(seam.locationAtArcLength(0.5 * seam.length()));
+  out.T_B_S_start = *start;
   out.truth.delay_ns = cell->config().sensor.timing.meanDelayNs();
   out.truth.acquisition = [c = cell.get()](std::uint64_t index) { return knownAcquisition(*c, index); };
   out.truth.results_lost = [c = cell.get()] { return c->sensor().counters().lost; };

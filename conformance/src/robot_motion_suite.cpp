@@ -10,7 +10,13 @@ namespace rlw::conformance {
 
 void RobotMotion::SetUp() {
   Result<RobotUnderTest> made = GetParam().make();
-  if (!made.ok()) FAIL() << "the robot factory failed: " << made.error().describe();
+  if (!made.ok()) {
+    // A factory that cannot make its robot here (no server to reach) skips, saying why.
+    if (made.error().kind() == ErrorKind::kUnsupported) {
+      GTEST_SKIP() << "the robot factory cannot make a robot: " << made.error().message();
+    }
+    FAIL() << "the robot factory failed: " << made.error().describe();
+  }
   robot_ = std::move(*made);
   if (robot_.robot == nullptr || robot_.clock == nullptr) {
     FAIL() << "the robot factory gave no robot or no clock";

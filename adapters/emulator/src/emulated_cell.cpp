@@ -2,6 +2,7 @@
 // hooks (rlw/emulator/emulated_cell.hpp).
 #include "rlw/emulator/emulated_cell.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace rlw {
@@ -119,6 +120,20 @@ Pose EmulatedCell::actualToolPose(const Pose& T_N_T) {
 std::span<const AcquisitionTruth> EmulatedCell::acquisitions() {
   catchUp();
   return sensor_->acquisitions();
+}
+
+std::optional<AcquisitionTruth> EmulatedCell::latestAcquisition(std::uint64_t index) {
+  const std::span<const AcquisitionTruth> all = acquisitions();
+  const auto it = std::find_if(all.rbegin(), all.rend(),
+                               [&](const AcquisitionTruth& a) { return a.trigger_index == index; });
+  if (it == all.rend()) return std::nullopt;
+  return *it;
+}
+
+Result<Pose> EmulatedCell::firstSeamMidpoint() const {
+  if (config_.seams.empty()) return Error(ErrorKind::kNotFound, "the emulated cell's scene has no seam");
+  const SeamModel& seam = config_.seams.front();
+  return seam.frame(seam.locationAtArcLength(0.5 * seam.length()));
 }
 
 void EmulatedCell::clearAcquisitions() {

@@ -29,6 +29,20 @@ double EmulatedSensorTiming::meanDelayMs() const noexcept {
 
 Nanoseconds EmulatedSensorTiming::meanDelayNs() const noexcept { return std::llround(meanDelayMs() * 1e6); }
 
+Status EmulatedSensorTiming::setMeanDelayMs(double delay_ms) noexcept {
+  EmulatedSensorTiming changed = *this;
+  const double others_ms = meanDelayMs() - fixed_latency_ms;
+  changed.fixed_latency_ms = delay_ms - others_ms;
+  if (!changed.validate()) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "the emulated sensor's mean delay is its fixed latency (0 to 100 ms) plus {:.3f} ms: a "
+                         "delay of {} ms is out of its range",
+                         others_ms, delay_ms);
+  }
+  *this = changed;
+  return {};
+}
+
 double EmulatedSensorTiming::jitterMs() const noexcept {
   return (network_latency_max_ms - network_latency_min_ms) + 1000.0 / poll_rate_hz + start_jitter_max_ms;
 }

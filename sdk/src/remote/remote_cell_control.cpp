@@ -58,4 +58,21 @@ Result<std::uint64_t> RemoteCellControl::trueResultsLost() {
   return reply->cell_true_results_lost().lost();
 }
 
+Result<SeamStart> RemoteCellControl::seamStart() {
+  wire::Request rq;
+  rq.mutable_cell_seam_start();
+  const Result<wire::Reply> reply = call(*connection_, rq);
+  if (!reply.ok()) return reply.error();
+  SeamStart out;
+  if (const Status s = fromReply(*connection_, read(reply->cell_seam_start().sensor_tool(), out.sensor_tool, "sensor_tool"));
+      !s.ok()) {
+    return s.error();
+  }
+  if (const Status s = fromReply(*connection_, read(reply->cell_seam_start().t_b_s_start(), out.T_B_S_start, "T_B_S_start"));
+      !s.ok()) {
+    return s.error();
+  }
+  return out;
+}
+
 }  // namespace rlw::remote

@@ -24,6 +24,7 @@ Result<std::optional<TrueAcquisition>> ServedCell::trueAcquisition(std::uint64_t
   return noControls("truth");
 }
 Result<std::uint64_t> ServedCell::trueResultsLost() { return noControls("truth"); }
+Result<SeamStart> ServedCell::seamStart() { return noControls("seam to start on"); }
 
 std::string Services::describe() const {
   std::string out;

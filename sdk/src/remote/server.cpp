@@ -5,6 +5,7 @@
 #include "rlw/remote/server.hpp"
 
 #include <time.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
@@ -40,13 +41,18 @@ Nanoseconds threadCpuNs() {
   return static_cast<Nanoseconds>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
 }
 
+int nextInstance() {
+  static std::atomic<int> next{0};
+  return ++next;
+}
+
 constexpr std::size_t kReadBufferBytes = 64 * 1024;
 constexpr auto kLockstepTick = std::chrono::milliseconds(20);
 constexpr auto kShutdownGrace = std::chrono::seconds(2);
 
 }  // namespace
 
-class Session;
+class ServerSession;
 
 struct Server::Impl {
   Impl(ServedCell& cell, const ServerOptions& options)
@@ -68,7 +74,9 @@ struct Server::Impl {
   std::optional<asio::ssl::context> tls_;
   detail::ServerCore core_;
   std::vector<std::unique_ptr<tcp::acceptor>> acceptors_;
-  std::map<ConnectionId, std::shared_ptr<Session>> sessions_;
+  std::vector<std::string> listener_kinds_;  ///< "robot", "sensor", "cell", per acceptor
+  int instance_ = nextInstance();             ///< this server's number in the process (for records)
+  std::map<ConnectionId, std::shared_ptr<ServerSession>> sessions_;
   asio::steady_timer tick_timer_;
   asio::signal_set signals_;
   std::unique_ptr<TriggerSender> trigger_sender_;
@@ -83,18 +91,18 @@ struct Server::Impl {
 
 // One connection: its socket (plain or TLS), a read buffer, the bytes being written, the write
 // timer. It asks the core what to do whenever something happened.
-class Session : public std::enable_shared_from_this<Session> {
+class ServerSession : public std::enable_shared_from_this<ServerSession> {
  public:
-  Session(Server::Impl& server, ConnectionId id, tcp::socket socket)
+  ServerSession(Server::Impl& server, ConnectionId id, std::string_view kind, tcp::socket socket)
       : server_(&server), id_(id), stream_(std::move(socket)), write_timer_(server.io_) {
-    openRecord();
+    openRecord(kind);
   }
-  Session(Server::Impl& server, ConnectionId id, tcp::socket socket, asio::ssl::context& tls)
+  ServerSession(Server::Impl& server, ConnectionId id, std::string_view kind, tcp::socket socket, asio::ssl::context& tls)
       : server_(&server),
         id_(id),
         stream_(std::in_place_type<asio::ssl::stream<tcp::socket>>, std::move(socket), tls),
         write_timer_(server.io_) {
-    openRecord();
+    openRecord(kind);
   }
 
   void start() {
@@ -151,10 +159,14 @@ class Session : public std::enable_shared_from_this<Session> {
     return std::get<tcp::socket>(stream_);
   }
 
-  void openRecord() {
+  // The bytes of a session for a seed corpus: DIR/P-S-connection-N-robot.bin (or -sensor), P the
+  // process, S the server in it, N the connection.
+  void openRecord(std::string_view kind) {
     const std::string& dir = server_->options_.record_directory;
     if (dir.empty()) return;
-    record_.open(std::filesystem::path(dir) / fmt::format("connection-{}.bin", id_), std::ios::binary);
+    record_.open(std::filesystem::path(dir) /
+                     fmt::format("{}-{}-connection-{}-{}.bin", ::getpid(), server_->instance_, id_, kind),
+                 std::ios::binary);
   }
 
   void armTimer(std::chrono::milliseconds timeout, std::string what) {
@@ -236,7 +248,7 @@ void Server::Impl::afterCoreCall() {
   for (const ConnectionId id : core_.takeDirty()) {
     const auto it = sessions_.find(id);
     if (it == sessions_.end()) continue;
-    const std::shared_ptr<Session> keep = it->second;
+    const std::shared_ptr<ServerSession> keep = it->second;
     keep->service();
   }
   if (trigger_sender_) {
@@ -322,8 +334,9 @@ void Server::Impl::accept(std::size_t listener) {
         peer.address().is_v6() ? fmt::format("[{}]:{}", peer.address().to_string(), peer.port())
                                : fmt::format("{}:{}", peer.address().to_string(), peer.port());
     const ConnectionId id = core_.open(listener, peer_text, wallNow());
-    std::shared_ptr<Session> session = tls_ ? std::make_shared<Session>(*this, id, std::move(socket), *tls_)
-                                            : std::make_shared<Session>(*this, id, std::move(socket));
+    const std::string_view kind = listener_kinds_[listener];
+    std::shared_ptr<ServerSession> session = tls_ ? std::make_shared<ServerSession>(*this, id, kind, std::move(socket), *tls_)
+                                            : std::make_shared<ServerSession>(*this, id, kind, std::move(socket));
     sessions_[id] = session;
     session->start();
     afterCoreCall();
@@ -419,6 +432,7 @@ Result<std::uint16_t> Server::listen(const ListenerOptions& listener) {
   const std::string name = fmt::format("{} port {}{}", what, port, impl.tls_ ? " (TLS)" : "");
   impl.core_.addListener(listener.services, name);
   impl.acceptors_.push_back(std::move(acceptor));
+  impl.listener_kinds_.push_back(what);
   if (impl.options_.log) impl.options_.log(fmt::format("listening on {} {}", listener.host, name));
   impl.accept(impl.acceptors_.size() - 1);
   return port;

@@ -428,13 +428,14 @@ void ServerCore::pump() {
     sensor_served = sensor_served || l.services.sensor;
   }
   if (IRobot* r = robot_served ? cell_->robot() : nullptr) {
-    for (;;) {
+    // Bounded: an implementation that always has more cannot hold the server in here.
+    for (std::size_t round = 0; round <= config_.joint_sample_history / kScratchEntries; ++round) {
       const Result<std::size_t> n = r->drainJointSamples(joint_scratch_);
       if (!n.ok()) break;
       for (std::size_t i = 0; i < *n; ++i) joints_.push(joint_scratch_[i]);
       if (*n < joint_scratch_.size()) break;
     }
-    for (;;) {
+    for (std::size_t round = 0; round <= config_.trigger_history / kScratchEntries; ++round) {
       const Result<std::size_t> n = r->drainTriggerEvents(trigger_scratch_);
       if (!n.ok()) break;
       for (std::size_t i = 0; i < *n; ++i) {
@@ -445,7 +446,7 @@ void ServerCore::pump() {
     }
   }
   if (ISensor* s = sensor_served ? cell_->sensor() : nullptr) {
-    for (;;) {
+    for (std::size_t round = 0; round <= config_.result_history / kScratchEntries; ++round) {
       const Result<std::size_t> n = s->drainResults(result_scratch_);
       if (!n.ok()) break;
       for (std::size_t i = 0; i < *n; ++i) results_.push(result_scratch_[i]);

@@ -439,6 +439,7 @@ void ServerCore::dispatch(Connection& c, const wire::Request& rq, wire::Reply& r
     case R::kCellTrueDelay:
     case R::kCellTrueAcquisition:
     case R::kCellTrueResultsLost:
+    case R::kCellSeamStart:
       break;
 
     case R::kHello:
@@ -479,6 +480,13 @@ void ServerCore::dispatch(Connection& c, const wire::Request& rq, wire::Reply& r
       const Result<std::uint64_t> lost = cell_->trueResultsLost();
       if (fail(lost.ok() ? Status{} : Status(lost.error()))) return;
       reply.mutable_cell_true_results_lost()->set_lost(*lost);
+      return;
+    }
+    case R::kCellSeamStart: {
+      const Result<SeamStart> start = cell_->seamStart();
+      if (fail(start.ok() ? Status{} : Status(start.error()))) return;
+      write(start->sensor_tool, *reply.mutable_cell_seam_start()->mutable_sensor_tool());
+      write(start->T_B_S_start, *reply.mutable_cell_seam_start()->mutable_t_b_s_start());
       return;
     }
     default:

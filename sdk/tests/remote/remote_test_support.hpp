@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <mutex>
@@ -92,6 +93,10 @@ inline std::unique_ptr<ServedEmulator> serveEmulator(ServerOptions options = loc
   s->cell = std::move(*cell);
   s->served = std::make_unique<InterfaceCell>(
       "emulator", InterfaceCell::Parts{&s->cell->robot(), &s->cell->laser(), s->cell.get(), nullptr, &s->cell->sensor()});
+  // scripts/fuzz-protocol.sh --record: the tests' sessions as seeds for the fuzzer.
+  if (const char* record = std::getenv("RLW_REMOTE_RECORD_DIR"); record != nullptr && options.tls_certificate_file.empty()) {
+    options.record_directory = record;
+  }
   ServedEmulator* raw = s.get();
   options.log = [raw](std::string_view line) {
     const std::lock_guard lock(raw->log_mutex);

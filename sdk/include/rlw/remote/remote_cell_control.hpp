@@ -30,6 +30,8 @@ class RemoteCellControl {
   Result<std::optional<TrueAcquisition>> trueAcquisition(std::uint64_t index);
   /// Sensor results the cell lost since it was made.
   Result<std::uint64_t> trueResultsLost();
+  /// The sensor tool and the sensor frame over a straight seam for the sine experiment.
+  Result<SeamStart> seamStart();
 
  private:
   std::shared_ptr<Connection> connection_;

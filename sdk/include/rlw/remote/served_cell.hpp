@@ -18,6 +18,7 @@
 #include "rlw/interfaces/i_laser.hpp"
 #include "rlw/interfaces/i_robot.hpp"
 #include "rlw/interfaces/i_sensor.hpp"
+#include "rlw/motion/tool.hpp"
 #include "rlw/sensor/sensor_features.hpp"
 
 namespace rlw::remote {
@@ -35,6 +36,13 @@ struct CellSetup {
 struct TrueAcquisition {
   Nanoseconds t_acquisition_ns = 0;
   SensorFeatures ideal_features;
+};
+
+/// What the host of a test cell knows for the sine experiment (thesis 6.5.2): the nominal sensor
+/// tool and the sensor frame at rest over a straight seam, x along it, in B.
+struct SeamStart {
+  Tool sensor_tool;
+  Pose T_B_S_start;
 };
 
 class ServedCell {
@@ -61,6 +69,7 @@ class ServedCell {
   virtual Result<std::optional<Nanoseconds>> trueDelayNs();
   virtual Result<std::optional<TrueAcquisition>> trueAcquisition(std::uint64_t index);
   virtual Result<std::uint64_t> trueResultsLost();
+  virtual Result<SeamStart> seamStart();
 };
 
 /// A ServedCell over implementations that live elsewhere (any may be nullptr), without the

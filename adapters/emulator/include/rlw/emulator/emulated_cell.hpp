@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
 
 #include "rlw/core/result.hpp"
@@ -78,7 +79,14 @@ class EmulatedCell final : public IClock {
   /// The truth of the sensor's last config.sensor.truth_capacity images (AcquisitionTruth), oldest
   /// first; the span stays valid until the next call into the cell.
   std::span<const AcquisitionTruth> acquisitions();
+  /// The latest image whose result carries `index` (a free-running run after a triggered one
+  /// numbers its images from 0 again); nullopt when no kept image has it.
+  std::optional<AcquisitionTruth> latestAcquisition(std::uint64_t index);
   void clearAcquisitions();
+  /// The seam frame G at half the length of the scene's first seam: where a sensor rests over a
+  /// straight seam for the sine experiment (thesis 6.5.2), x along the seam. kNotFound when the
+  /// scene has no seam.
+  Result<Pose> firstSeamMidpoint() const;
 
  private:
   friend class EmulatedRobot;

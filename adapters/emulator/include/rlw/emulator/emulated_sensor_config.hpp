@@ -61,6 +61,10 @@ struct EmulatedSensorTiming {
   double meanDelayMs() const noexcept;
   /// meanDelayMs() in ns, rounded: the true ΔT a synchronisation check compares an estimate with.
   Nanoseconds meanDelayNs() const noexcept;
+  /// Sets fixed_latency_ms so that meanDelayMs() is `delay_ms`, the other parts kept (how a check
+  /// asks a cell for another delay). kInvalidArgument, nothing changed, when the fixed latency
+  /// would leave its range: the message gives the delays that can be made.
+  Status setMeanDelayMs(double delay_ms) noexcept;
   /// The peak-to-peak spread of t_S − t_T: network range + 1 / poll rate + start jitter max, ms
   /// (0.6 by default).
   double jitterMs() const noexcept;

@@ -1,0 +1,46 @@
+// emulated_served_cell.hpp — the emulated cell as `rlw serve` serves it (docs/protocol.md): a
+// remote::ServedCell over an EmulatedCell, with the controls of a test cell — a fresh cell under
+// the conditions a conformance check asks for (the sensor's delay and loss), the emergency-stop
+// button, the truth of every image, the seam to start the sine experiment on.
+#pragma once
+
+#include <memory>
+
+#include "rlw/emulator/emulated_cell.hpp"
+#include "rlw/remote/served_cell.hpp"
+
+namespace rlw::cli {
+
+class EmulatedServedCell final : public remote::ServedCell {
+ public:
+  /// Cells made from `config` (its time_scale: 0 for lockstep, 1 for realtime). The config's errors.
+  static Result<std::unique_ptr<EmulatedServedCell>> create(const EmulatedCellConfig& config);
+
+  std::string name() const override { return "emulator"; }
+  IRobot* robot() override { return &cell_->robot(); }
+  ILaser* laser() override { return &cell_->laser(); }
+  IClock* clock() override { return cell_.get(); }
+  ICamera* camera() override { return nullptr; }
+  ISensor* sensor() override { return &cell_->sensor(); }
+
+  bool offersCellControl() const override { return true; }
+  /// A fresh cell from the config with the setup's delay (through the sensor's fixed latency) and
+  /// loss; kUnsupported for a delay the emulated sensor cannot have (nothing changes then).
+  Status reset(const remote::CellSetup& setup) override;
+  Status pressEmergencyStop() override;
+  Result<std::optional<Nanoseconds>> trueDelayNs() override;
+  Result<std::optional<remote::TrueAcquisition>> trueAcquisition(std::uint64_t index) override;
+  Result<std::uint64_t> trueResultsLost() override;
+  Result<remote::SeamStart> seamStart() override;
+
+  EmulatedCell& cell() noexcept { return *cell_; }
+
+ private:
+  EmulatedServedCell(const EmulatedCellConfig& config, std::unique_ptr<EmulatedCell> cell)
+      : config_(config), cell_(std::move(cell)) {}
+
+  EmulatedCellConfig config_;
+  std::unique_ptr<EmulatedCell> cell_;
+};
+
+}  // namespace rlw::cli

@@ -1,0 +1,250 @@
+// serve_command_test.cpp — `rlw serve` as a separate process on free loopback ports, stopped by its
+// process id: the whole conformance suite passes against it from this process with the figures of
+// the cell in process, bit for bit (lockstep); SIGTERM brings a moving robot to rest; the command
+// line's refusals; `rlw conformance` with server addresses (docs/protocol.md).
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "rlw/remote/remote_robot.hpp"
+#include "run_rlw.hpp"
+
+namespace rlw::cli::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+// `rlw serve ...` in a child process, its standard error and output read by threads.
+class ServeProcess {
+ public:
+  explicit ServeProcess(std::vector<std::string> args) {
+    int err[2], out[2];
+    if (::pipe(err) != 0 || ::pipe(out) != 0) return;
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      ::dup2(err[1], 2);
+      ::dup2(out[1], 1);
+      ::close(err[0]);
+      ::close(out[0]);
+      std::vector<char*> argv = {const_cast<char*>(RLW_TOOL_PATH), const_cast<char*>("serve")};
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(RLW_TOOL_PATH, argv.data());
+      ::_exit(127);
+    }
+    ::close(err[1]);
+    ::close(out[1]);
+    err_reader_ = std::thread([this, fd = err[0]] { drain(fd, err_); });
+    out_reader_ = std::thread([this, fd = out[0]] { drain(fd, out_); });
+  }
+  ~ServeProcess() {
+    if (pid_ > 0 && !exited_) {
+      ::kill(pid_, SIGKILL);
+      (void)wait();
+    }
+    if (err_reader_.joinable()) err_reader_.join();
+    if (out_reader_.joinable()) out_reader_.join();
+  }
+
+  /// Waits until the server says where it listens; false if it never does (within 60 s).
+  bool waitUntilServing() {
+    for (int i = 0; i < 6000; ++i) {
+      {
+        const std::lock_guard lock(mutex_);
+        const std::size_t at = err_.find("on robot port ");
+        const std::size_t sensor = err_.find(" and sensor port ");
+        const std::size_t end = sensor == std::string::npos ? std::string::npos : err_.find('\n', sensor);
+        if (at != std::string::npos && end != std::string::npos) {
+          robot_port = std::stoi(err_.substr(at + 14, sensor - at - 14));
+          sensor_port = std::stoi(err_.substr(sensor + 17, end - sensor - 17));
+          return true;
+        }
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+    return false;
+  }
+  bool waitForErr(std::string_view words) {
+    for (int i = 0; i < 6000; ++i) {
+      if (err().find(words) != std::string::npos) return true;
+      std::this_thread::sleep_for(10ms);
+    }
+    return false;
+  }
+  /// Sends SIGTERM and returns the exit code.
+  int terminate() {
+    ::kill(pid_, SIGTERM);
+    return wait();
+  }
+  std::string err() {
+    const std::lock_guard lock(mutex_);
+    return err_;
+  }
+  std::string out() {
+    const std::lock_guard lock(mutex_);
+    return out_;
+  }
+  std::string address(int port) const { return "tcp://127.0.0.1:" + std::to_string(port); }
+
+  int robot_port = 0;
+  int sensor_port = 0;
+
+ private:
+  int wait() {
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    exited_ = true;
+    if (err_reader_.joinable()) err_reader_.join();
+    if (out_reader_.joinable()) out_reader_.join();
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+  void drain(int fd, std::string& into) {
+    char buffer[4096];
+    for (;;) {
+      const ssize_t n = ::read(fd, buffer, sizeof buffer);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      const std::lock_guard lock(mutex_);
+      into.append(buffer, static_cast<std::size_t>(n));
+    }
+    ::close(fd);
+  }
+
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  std::mutex mutex_;
+  std::string err_, out_;
+  std::thread err_reader_, out_reader_;
+};
+
+// The checks of a certificate by id: their verdict and figures.
+std::map<std::string, google::protobuf::Struct> checksById(const google::protobuf::Struct& certificate) {
+  std::map<std::string, google::protobuf::Struct> out;
+  for (const auto& c : certificate.fields().at("checks").list_value().values()) {
+    out[c.struct_value().fields().at("id").string_value()] = c.struct_value();
+  }
+  return out;
+}
+
+// "remote/RobotMotion.X/served" → "emulator/RobotMotion.X/rx90", and the cell's likewise.
+std::string inProcessId(std::string id) {
+  id.replace(0, std::string("remote/").size(), "emulator/");
+  if (id.ends_with("/served_with_remote")) return id.substr(0, id.size() - 19) + "/rx90_with_emulator";
+  return id.substr(0, id.size() - 7) + "/rx90";
+}
+
+TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProcess) {
+  ServeProcess server({"--cell", "emulator", "--time", "lockstep", "--robot-port", "0", "--sensor-port", "0"});
+  ASSERT_TRUE(server.waitUntilServing()) << server.err();
+  const Outcome remote = runRlw({"conformance", "--robot", server.address(server.robot_port), "--sensor",
+                                 server.address(server.sensor_port)});
+  ASSERT_EQ(remote.code, 0) << remote.err;
+  const google::protobuf::Struct remote_certificate = parseJson(remote.out);
+  EXPECT_EQ(remote_certificate.fields().at("verdict").string_value(), "pass");
+  EXPECT_EQ(number(remote_certificate.fields().at("skipped")), 0.0);
+  const auto& adapter = remote_certificate.fields().at("adapters").list_value().values(0).struct_value().fields();
+  EXPECT_EQ(adapter.at("name").string_value(), "remote");
+  EXPECT_EQ(adapter.at("reported_name").string_value(), "emulator");
+  EXPECT_NE(remote.err.find("PASS remote/RobotMotion.EmergencyStopDecelerates/served"), std::string::npos) << remote.err;
+
+  const Outcome local = runRlw({"conformance", "--robot", "emulator", "--sensor", "emulator"});
+  ASSERT_EQ(local.code, 0) << local.err;
+  const std::map<std::string, google::protobuf::Struct> in_process = checksById(parseJson(local.out));
+  const std::map<std::string, google::protobuf::Struct> over_the_wire = checksById(remote_certificate);
+  ASSERT_EQ(over_the_wire.size(), 16U);  // 11 Robot.Motion and 5 Cell.Sync checks
+  std::size_t figures = 0;
+  for (const auto& [id, check] : over_the_wire) {
+    const auto local_check = in_process.find(inProcessId(id));
+    ASSERT_NE(local_check, in_process.end()) << id;
+    const auto& a = check.fields();
+    const auto& b = local_check->second.fields();
+    EXPECT_EQ(a.at("verdict").string_value(), b.at("verdict").string_value()) << id;
+    const auto& fa = a.at("figures").list_value().values();
+    const auto& fb = b.at("figures").list_value().values();
+    ASSERT_EQ(fa.size(), fb.size()) << id;
+    for (int i = 0; i < fa.size(); ++i) {
+      const auto& x = fa[i].struct_value().fields();
+      const auto& y = fb[i].struct_value().fields();
+      ASSERT_EQ(x.at("name").string_value(), y.at("name").string_value()) << id;
+      // The certificate prints every double so that it reads back exactly: equal here is equal to
+      // the last bit.
+      EXPECT_EQ(number(x.at("value")), number(y.at("value"))) << id << " " << x.at("name").string_value();
+      EXPECT_EQ(x.at("where").string_value(), y.at("where").string_value()) << id;
+      ++figures;
+    }
+  }
+  EXPECT_GT(figures, 60U);
+
+  EXPECT_EQ(server.terminate(), 0) << server.err();
+  const std::string err = server.err();
+  EXPECT_NE(err.find("hello from 'rlw conformance', protocol 1.0"), std::string::npos);
+  EXPECT_NE(err.find("owns the robot"), std::string::npos);
+  EXPECT_NE(err.find("made a fresh cell"), std::string::npos);
+  EXPECT_NE(err.find("stopping: bringing the robot to rest"), std::string::npos) << err.substr(err.size() - 500);
+  const google::protobuf::Struct summary = parseJson(server.out());
+  EXPECT_GE(field(summary, "connections"), 21.0);  // a robot connection per check, a sensor one per cell check
+  EXPECT_EQ(field(summary, "protocol_errors"), 0.0);
+}
+
+TEST(Serve, SigtermBringsAMovingRobotToRestBeforeTheServerStops) {
+  ServeProcess server({"--cell", "emulator", "--robot-port", "0", "--sensor-port", "0", "--time", "realtime"});
+  ASSERT_TRUE(server.waitUntilServing()) << server.err();
+  Result<std::unique_ptr<remote::RemoteRobot>> robot = remote::RemoteRobot::connect(server.address(server.robot_port));
+  ASSERT_TRUE(robot.ok()) << robot.error().describe();
+  ASSERT_TRUE((*robot)->enablePower().ok());
+  JointVector target = *(*robot)->here();
+  target[0] += 1.0;
+  ASSERT_TRUE((*robot)->moveJ(target, JointMotion{0.2, 0.2}).ok());
+  std::this_thread::sleep_for(200ms);
+  ASSERT_TRUE((*robot)->status()->moving);
+  EXPECT_EQ(server.terminate(), 0) << server.err();
+  const std::string err = server.err();
+  EXPECT_NE(err.find("signal 15 received"), std::string::npos) << err;
+  EXPECT_NE(err.find("the robot is at rest"), std::string::npos) << err;
+  EXPECT_NE(err.find("power off"), std::string::npos) << err;
+  const Result<RobotStatus> after = (*robot)->status();
+  ASSERT_FALSE(after.ok());
+  EXPECT_EQ(after.error().kind(), ErrorKind::kDisconnected);
+}
+
+TEST(Serve, WrongCommandLinesAreUsageErrors) {
+  EXPECT_EQ(runRlw({"serve"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "cs8"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--time", "sometimes"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--robot-port", "70000"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--robot-port", "4100", "--sensor-port", "4100"}).code, 2);
+  const Outcome beyond = runRlw({"serve", "--cell", "emulator", "--listen", "0.0.0.0", "--robot-port", "0"});
+  EXPECT_EQ(beyond.code, 2);
+  EXPECT_NE(beyond.err.find("a token is needed"), std::string::npos) << beyond.err;
+  const std::string token = testing::TempDir() + "rlw_short_token";
+  {
+    std::ofstream(token) << "short\n";
+  }
+  const Outcome short_token = runRlw({"serve", "--cell", "emulator", "--token-file", token});
+  EXPECT_EQ(short_token.code, 2);
+  EXPECT_NE(short_token.err.find("at least 16"), std::string::npos) << short_token.err;
+  std::remove(token.c_str());
+}
+
+TEST(Serve, ConformanceNamesAServedCellByItsAddresses) {
+  const Outcome named = runRlw({"conformance", "--robot", "remote"});
+  EXPECT_EQ(named.code, 2);
+  EXPECT_NE(named.err.find("tcp://HOST:PORT"), std::string::npos) << named.err;
+  EXPECT_EQ(runRlw({"conformance", "--robot", "emulator", "--sensor", "tcp://127.0.0.1:2000"}).code, 2);
+  EXPECT_EQ(runRlw({"conformance", "--robot", "tcp://127.0.0.1:4000,tcp://127.0.0.1:4001"}).code, 2);
+  EXPECT_EQ(runRlw({"conformance", "--robot", "tcp://127.0.0.1:99999"}).code, 2);
+  // Nothing listens on port 1: every check fails with the reason, none passes silently.
+  const Outcome nobody = runRlw({"conformance", "--robot", "tcp://127.0.0.1:1", "--profile", "Robot.Motion"});
+  EXPECT_EQ(nobody.code, 1);
+  EXPECT_NE(nobody.err.find("nothing listens at tcp://127.0.0.1:1"), std::string::npos) << nobody.err;
+}
+
+}  // namespace
+}  // namespace rlw::cli::test
