@@ -116,6 +116,7 @@ int run(const Arguments& args, Io& io) {
   w.key("peak_angular_acceleration_deg_s2").value(radToDeg(f.peak_angular_acceleration_rad_s2));
   w.key("max_tracking_error_mm").value(f.max_tracking_error_mm);
   w.key("max_tracking_error_constant_velocity_mm").value(f.max_tracking_error_constant_velocity_mm);
+  w.key("max_tracking_error_constant_rotation_mm").value(f.max_tracking_error_constant_rotation_mm);
   w.key("cycles").value(static_cast<std::uint64_t>(run->samples.size() - 1));
   w.key("seed").value(*seed);
   w.endObject();
@@ -143,7 +144,9 @@ const Command kSimMotionCommand = {
     "  max_tracking_error_mm              max |p_N(q_d) - p_N(q_m)|: flange origin of the desired vs\n"
     "                                     the measured joints (nominal DGM)\n"
     "  max_tracking_error_constant_velocity_mm  the same where both speeds have been constant\n"
-    "                                     (within 10 mm/s^2 and 6 deg/s^2) for 48 ms\n"
+    "                                     (within 10 mm/s^2 and 6 deg/s^2) for 48 ms and the tool\n"
+    "                                     does not turn (below 1 deg/s): the straights\n"
+    "  max_tracking_error_constant_rotation_mm  the same where the tool turns at a steady rate\n"
     "  cycles, seed                       the number of cycles after the start; the seed\n"
     "as {\"scenario\":..,\"duration_s\":..,...}. --csv writes the header\n"
     "  t_s,q1_deg..q6_deg,qd1_degps..qd6_degps,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,v_mmps,w_degps,\n"

@@ -15,14 +15,16 @@ TEST(SimMotion, CornerKeepsItsBoundsAndTracksWithinTenthsOfAMillimetre) {
   const auto json = parseJson(o.out);
   EXPECT_EQ(json.fields().at("scenario").string_value(), "corner");
   EXPECT_GT(field(json, "duration_s"), 2.0);
-  EXPECT_LE(field(json, "peak_linear_speed_mm_s"), 100.0);
-  EXPECT_GT(field(json, "peak_linear_speed_mm_s"), 95.0);
-  EXPECT_LE(field(json, "peak_angular_speed_deg_s"), 60.0);
-  EXPECT_GT(field(json, "peak_angular_speed_deg_s"), 55.0);
-  EXPECT_LE(field(json, "peak_linear_acceleration_mm_s2"), 1000.0);
-  EXPECT_LE(field(json, "peak_angular_acceleration_deg_s2"), 600.0);
+  // The bounds are reached and held to the discrete cycle's rounding (docs/motion.md, "Speed").
+  EXPECT_LE(field(json, "peak_linear_speed_mm_s"), 100.0 * 1.005);
+  EXPECT_GT(field(json, "peak_linear_speed_mm_s"), 99.9);
+  EXPECT_LE(field(json, "peak_angular_speed_deg_s"), 60.0 * 1.005);
+  EXPECT_GT(field(json, "peak_angular_speed_deg_s"), 59.9);
+  EXPECT_LE(field(json, "peak_linear_acceleration_mm_s2"), 1000.0 * 1.02);
+  EXPECT_LE(field(json, "peak_angular_acceleration_deg_s2"), 600.0 * 1.02);
   EXPECT_LT(field(json, "max_tracking_error_mm"), 0.4);
   EXPECT_LT(field(json, "max_tracking_error_constant_velocity_mm"), 0.05);
+  EXPECT_LT(field(json, "max_tracking_error_constant_rotation_mm"), 0.08);
   EXPECT_EQ(field(json, "seed"), 1.0);
 }
 
@@ -31,9 +33,9 @@ TEST(SimMotion, LineKeepsItsBounds) {
   ASSERT_EQ(o.code, 0) << o.err;
   const auto json = parseJson(o.out);
   EXPECT_EQ(json.fields().at("scenario").string_value(), "line");
-  EXPECT_LE(field(json, "peak_linear_speed_mm_s"), 100.0);
-  EXPECT_GT(field(json, "peak_linear_speed_mm_s"), 95.0);
-  EXPECT_LE(field(json, "peak_linear_acceleration_mm_s2"), 1000.0);
+  EXPECT_LE(field(json, "peak_linear_speed_mm_s"), 100.0 * 1.005);
+  EXPECT_GT(field(json, "peak_linear_speed_mm_s"), 99.9);
+  EXPECT_LE(field(json, "peak_linear_acceleration_mm_s2"), 1000.0 * 1.02);
   EXPECT_LT(field(json, "peak_angular_speed_deg_s"), 1e-6);
   EXPECT_LT(field(json, "max_tracking_error_mm"), 0.4);
 }
@@ -63,8 +65,8 @@ TEST(SimMotion, TheCsvHasItsHeaderAndOneRowPerCycleAndASeedRepeats) {
       EXPECT_NEAR(values[13], 0.0, 1e-6);  // at rest on the first location, x = y = z = 0 in H
       EXPECT_EQ(values[19], 0.0);          // v
     }
-    EXPECT_LE(values[19], 100.0);
-    EXPECT_LE(values[20], 60.0);
+    EXPECT_LE(values[19], 100.0 * 1.005);
+    EXPECT_LE(values[20], 60.0 * 1.005);
   }
   // The same seed, the same numbers; another seed, other encoder noise in the measured columns.
   const Outcome b = runRlw({"sim", "motion", "--scenario", "corner", "--csv", path, "--seed", "7"});

@@ -8,6 +8,7 @@
 #include "rlw/core/units.hpp"
 #include "rlw/job/reference_tools.hpp"
 #include "rlw/kinematics/igm.hpp"
+#include "rlw/motion/motion_experiments.hpp"
 #include "rlw/seam/standard_seam.hpp"
 
 namespace rlw {
@@ -15,13 +16,6 @@ namespace {
 
 constexpr Nanoseconds kSettleNs = 500'000'000;  // at rest on L1 before the trajectory starts
 constexpr Nanoseconds kLongestMotionNs = 60'000'000'000;
-
-PathPoint location(double x_mm, double y_mm, double heading_deg, const MotionDescriptor& motion) {
-  PathPoint p;
-  p.T_F_T = Pose::translation(x_mm, y_mm, 0.0) * Pose::rotZ(degToRad(heading_deg));
-  p.motion = motion;
-  return p;
-}
 
 // Drains the joint stream into `out` (when given); returns how many samples were read.
 Result<std::size_t> drainAll(IRobot& robot, std::vector<JointSample>* out, JointSample& last) {
@@ -86,46 +80,15 @@ Result<MotionExperimentKind> motionExperimentFromName(std::string_view name) {
 }
 
 MotionExperiment MotionExperiment::make(MotionExperimentKind kind) {
+  const MotionExperimentPath path =
+      kind == MotionExperimentKind::kLine ? lineExperimentPath() : cornerExperimentPath();
   MotionExperiment e;
   e.kind = kind;
   e.tool = {"laser", referenceLaserTool()};
-  MotionDescriptor motion;
-  motion.linear_acceleration_mm_s2 = 1000.0;
-  motion.linear_deceleration_mm_s2 = 1000.0;
-  switch (kind) {
-    case MotionExperimentKind::kLine: {
-      e.frame = {"H", kDefaultStandardSeamT_B_H};
-      // No rotation on a line: generous rotation bounds.
-      motion.angular_velocity_rad_s = degToRad(180.0);
-      motion.angular_acceleration_rad_s2 = degToRad(1800.0);
-      motion.angular_deceleration_rad_s2 = degToRad(1800.0);
-      const std::array<double, 5> x_mm = {0.0, 50.0, 150.0, 200.0, 300.0};
-      const std::array<double, 5> speed_mm_s = {0.0, 50.0, 100.0, 25.0, 100.0};
-      for (std::size_t i = 0; i < x_mm.size(); ++i) {
-        motion.linear_velocity_mm_s = i == 0 ? 100.0 : speed_mm_s[i];
-        e.locations.push_back(location(x_mm[i], 0.0, 0.0, motion));
-      }
-      break;
-    }
-    case MotionExperimentKind::kCorner: {
-      e.frame = {"H", kDefaultStandardSeamT_B_H * Pose::rotZ(degToRad(-30.0))};
-      motion.linear_velocity_mm_s = 100.0;
-      motion.angular_velocity_rad_s = degToRad(60.0);
-      motion.angular_acceleration_rad_s2 = degToRad(600.0);
-      motion.angular_deceleration_rad_s2 = degToRad(600.0);
-      constexpr double kLegMm = 100.0;
-      constexpr double kRadiusMm = 50.0;
-      e.locations.push_back(location(0.0, 0.0, 0.0, motion));
-      for (int i = 0; i <= 4; ++i) {  // the arc, centre (leg, radius), in four segments of 22.5°
-        const double heading_deg = 22.5 * i;
-        const double a = degToRad(heading_deg);
-        e.locations.push_back(
-            location(kLegMm + kRadiusMm * std::sin(a), kRadiusMm * (1.0 - std::cos(a)), heading_deg, motion));
-      }
-      e.locations.push_back(location(kLegMm + kRadiusMm, kRadiusMm + kLegMm, 90.0, motion));
-      break;
-    }
-  }
+  e.frame = {"H", kDefaultStandardSeamT_B_H * path.T_H_F};
+  e.locations.push_back({path.T_F_T_start, path.points.front().motion, {}});
+  e.locations.insert(e.locations.end(), path.points.begin(), path.points.end());
+  e.geometry = path.geometry;
   return e;
 }
 

@@ -57,8 +57,9 @@ MotionFigures motionFigures(const RobotGeometry& geometry, const Tool& tool, con
       }
     }
     if (t - unsteady_since_ns >= kSteadyWindowNs) {
-      f.max_tracking_error_constant_velocity_mm =
-          std::max(f.max_tracking_error_constant_velocity_mm, m.tracking_error_mm);
+      double& figure = w < kTurningRadS ? f.max_tracking_error_constant_velocity_mm
+                                        : f.max_tracking_error_constant_rotation_mm;
+      figure = std::max(figure, m.tracking_error_mm);
     }
     v_previous = v;
     w_previous = w;

@@ -167,16 +167,20 @@ TEST_P(ElasticTool, TheEncodersMeasureTheMotorsTheToolsFollowTheLinks) {
   expectSameStreams(elastic.samples, rigid.samples);
   ASSERT_EQ(elastic.actual.size(), rigid.actual.size());
   // The actual laser focal point against the desired one (nominal model = actual here), over the
-  // run and at constant velocity (motion_figures.hpp's definition: speeds steady for 48 ms).
+  // run and at constant velocity (motion_figures.hpp's definition: speeds steady for 48 ms), on the
+  // straights and where the tool turns steadily.
   double largest = 0.0;
   double error_elastic = 0.0;
   double error_rigid = 0.0;
   double steady_elastic = 0.0;
   double steady_rigid = 0.0;
+  double turning_elastic = 0.0;
+  double turning_rigid = 0.0;
   const RobotGeometry& g = RobotSpec::rx90().geometry;
   const MotionExperiment line = MotionExperiment::make(GetParam());
   Nanoseconds unsteady_since = elastic.samples.front().t_ns;
   double v_previous = 0.0;
+  double w_previous = 0.0;
   for (std::size_t k = 0; k < elastic.actual.size(); ++k) {
     largest = std::max(largest, elastic.actual[k].distanceTo(rigid.actual[k]));
     const Pose desired = dgm(g, elastic.samples[k].q_desired_rad) * line.tool.T_N_T;
@@ -184,14 +188,21 @@ TEST_P(ElasticTool, TheEncodersMeasureTheMotorsTheToolsFollowTheLinks) {
     const double r = rigid.actual[k].distanceTo(desired);
     error_elastic = std::max(error_elastic, e);
     error_rigid = std::max(error_rigid, r);
-    const double v = toolMotion(g, line.tool, line.frame, elastic.samples[k]).linear_velocity_mm_s.norm();
-    if (k > 0 && (std::abs(v - v_previous) / 0.004 > kSteadyLinearAccelerationMmS2 || v < 1.0)) {
+    const ToolMotion m = toolMotion(g, line.tool, line.frame, elastic.samples[k]);
+    const double v = m.linear_velocity_mm_s.norm();
+    const double w = m.angular_velocity_rad_s.norm();
+    if (k > 0 && (std::abs(v - v_previous) / 0.004 > kSteadyLinearAccelerationMmS2 ||
+                  std::abs(w - w_previous) / 0.004 > kSteadyAngularAccelerationRadS2 || v < 1.0)) {
       unsteady_since = elastic.samples[k].t_ns;
     }
     v_previous = v;
+    w_previous = w;
     if (elastic.samples[k].t_ns - unsteady_since >= kSteadyWindowNs) {
-      steady_elastic = std::max(steady_elastic, e);
-      steady_rigid = std::max(steady_rigid, r);
+      const bool turning = w >= kTurningRadS;
+      double& worst_elastic = turning ? turning_elastic : steady_elastic;
+      double& worst_rigid = turning ? turning_rigid : steady_rigid;
+      worst_elastic = std::max(worst_elastic, e);
+      worst_rigid = std::max(worst_rigid, r);
     }
   }
   EXPECT_GT(largest, 0.01);  // the links lag while accelerating at 1 m/s²: about a / ω_n² = 0.06 mm
@@ -202,6 +213,8 @@ TEST_P(ElasticTool, TheEncodersMeasureTheMotorsTheToolsFollowTheLinks) {
   RecordProperty("laser_tool_error_max_rigid_mm", std::to_string(error_rigid));
   RecordProperty("laser_tool_error_constant_velocity_elastic_mm", std::to_string(steady_elastic));
   RecordProperty("laser_tool_error_constant_velocity_rigid_mm", std::to_string(steady_rigid));
+  RecordProperty("laser_tool_error_constant_rotation_elastic_mm", std::to_string(turning_elastic));
+  RecordProperty("laser_tool_error_constant_rotation_rigid_mm", std::to_string(turning_rigid));
   EXPECT_LT(steady_elastic, 0.05);  // thesis 6.4.4: better than 0.05 mm at constant velocity
 }
 

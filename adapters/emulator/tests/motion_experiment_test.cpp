@@ -46,10 +46,11 @@ TEST(MotionExperiment, LineKeepsEverySegmentsSpeedAndTheAccelerationBound) {
   const Measured m = measure(MotionExperimentKind::kLine);
   ASSERT_FALSE(m.run.samples.empty());
   const MotionFigures& f = m.figures;
-  EXPECT_LE(f.peak_linear_speed_mm_s, 100.0);
-  EXPECT_GT(f.peak_linear_speed_mm_s, 95.0);
-  EXPECT_LE(f.peak_linear_acceleration_mm_s2, 1000.0);
-  EXPECT_GT(f.peak_linear_acceleration_mm_s2, 900.0);
+  // The programmed bounds are reached and held, to the discrete cycle's rounding (docs/motion.md).
+  EXPECT_LE(f.peak_linear_speed_mm_s, 100.0 * 1.005);
+  EXPECT_GT(f.peak_linear_speed_mm_s, 99.9);
+  EXPECT_LE(f.peak_linear_acceleration_mm_s2, 1000.0 * 1.02);
+  EXPECT_GT(f.peak_linear_acceleration_mm_s2, 990.0);
   EXPECT_LT(f.peak_angular_speed_rad_s, 1e-6);
   // Figure 6.6: each segment within its own speed, and the speed reached where there is room.
   const double bound[] = {50.0, 100.0, 25.0, 100.0};
@@ -61,12 +62,12 @@ TEST(MotionExperiment, LineKeepsEverySegmentsSpeedAndTheAccelerationBound) {
     const double v = t.linear_velocity_mm_s.norm();
     for (std::size_t i = 0; i < 4; ++i) {
       if (x >= start[i] && (i == 3 || x <= start[i + 1])) {
-        EXPECT_LE(v, bound[i] + 1e-6) << "segment " << i + 1 << " at x = " << x;
+        EXPECT_LE(v, bound[i] * 1.005) << "segment " << i + 1 << " at x = " << x;
         reached[i] = std::max(reached[i], v);
       }
     }
   }
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_GT(reached[i], 0.95 * bound[i]) << "segment " << i + 1;
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_GT(reached[i], 0.999 * bound[i]) << "segment " << i + 1;
   // Tracking (figure 6.10): small at constant velocity, a few tenths at most.
   EXPECT_LT(f.max_tracking_error_constant_velocity_mm, 0.05);
   EXPECT_LT(f.max_tracking_error_mm, 0.4);
@@ -80,12 +81,12 @@ TEST(MotionExperiment, CornerSlowsDownForTheRotationAndTracksLikeTheThesis) {
   const Measured m = measure(MotionExperimentKind::kCorner);
   ASSERT_FALSE(m.run.samples.empty());
   const MotionFigures& f = m.figures;
-  EXPECT_LE(f.peak_linear_speed_mm_s, 100.0);
-  EXPECT_GT(f.peak_linear_speed_mm_s, 95.0);
-  EXPECT_LE(f.peak_angular_speed_rad_s, degToRad(60.0));
-  EXPECT_GT(f.peak_angular_speed_rad_s, degToRad(55.0));
-  EXPECT_LE(f.peak_linear_acceleration_mm_s2, 1000.0);
-  EXPECT_LE(f.peak_angular_acceleration_rad_s2, degToRad(600.0));
+  EXPECT_LE(f.peak_linear_speed_mm_s, 100.0 * 1.005);
+  EXPECT_GT(f.peak_linear_speed_mm_s, 99.9);
+  EXPECT_LE(f.peak_angular_speed_rad_s, degToRad(60.0) * 1.005);
+  EXPECT_GT(f.peak_angular_speed_rad_s, degToRad(59.9));
+  EXPECT_LE(f.peak_linear_acceleration_mm_s2, 1000.0 * 1.02);
+  EXPECT_LE(f.peak_angular_acceleration_rad_s2, degToRad(600.0) * 1.02);
   // Figure 6.9: in the arc the rotation bound governs, v = R ω ≤ 50 mm · 60°/s = 52.4 mm/s.
   double v_mid_arc = 0.0;
   double closest = 1e9;
@@ -98,8 +99,12 @@ TEST(MotionExperiment, CornerSlowsDownForTheRotationAndTracksLikeTheThesis) {
     }
   }
   EXPECT_LT(v_mid_arc, 52.4 + 0.5);
-  EXPECT_GT(v_mid_arc, 45.0);
-  EXPECT_LT(f.max_tracking_error_constant_velocity_mm, 0.05);
+  EXPECT_GT(v_mid_arc, 51.0);
+  EXPECT_LT(f.max_tracking_error_constant_velocity_mm, 0.05);  // on the straights, as the thesis
+  // In the arc, turning steadily at 60°/s, the flange swings round the tool at about 0.3 m/s; the
+  // 12 Hz joint controller lags its acceleration by ω² r / ω_n² ≈ 0.05 mm (docs/emulator.md).
+  EXPECT_GT(f.max_tracking_error_constant_rotation_mm, 0.03);
+  EXPECT_LT(f.max_tracking_error_constant_rotation_mm, 0.08);
   EXPECT_LT(f.max_tracking_error_mm, 0.4);
   EXPECT_GT(f.max_tracking_error_mm, 0.05);
   const ToolMotion end = motionAt(m, m.run.samples.back());

@@ -52,10 +52,11 @@ TEST(Safety, WhenTheHostGoesSilentTheRobotStopsSmoothlyOnTheLastLocation) {
   EXPECT_LT(end.T_F_T.distanceTo(at(last).T_F_T), 1e-6);
   EXPECT_LT(end.T_F_T.angleTo(at(last).T_F_T), 1e-9);
   EXPECT_EQ(samples.back().qd_desired_rad_s, JointVector::Zero());
-  // Smoothly: within the descriptor's bounds all the way down, and the joint velocities continuous.
+  // Smoothly: within the descriptor's bounds all the way down (to the discrete cycle's rounding,
+  // docs/motion.md), and the joint velocities continuous.
   const MotionFigures f = motionFigures(RobotSpec::rx90().geometry, line.tool, line.frame, samples);
-  EXPECT_LE(f.peak_linear_speed_mm_s, motion.linear_velocity_mm_s);
-  EXPECT_LE(f.peak_linear_acceleration_mm_s2, motion.linear_deceleration_mm_s2);
+  EXPECT_LE(f.peak_linear_speed_mm_s, motion.linear_velocity_mm_s * 1.005);
+  EXPECT_LE(f.peak_linear_acceleration_mm_s2, motion.linear_deceleration_mm_s2 * 1.02);
   const JointVector max_step = RobotSpec::rx90().limits.max_acceleration_rad_s2 * 0.004;
   for (std::size_t k = 1; k < samples.size(); ++k) {
     const JointVector step = (samples[k].qd_desired_rad_s - samples[k - 1].qd_desired_rad_s).cwiseAbs();

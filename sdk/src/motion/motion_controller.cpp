@@ -169,7 +169,6 @@ Result<std::unique_ptr<MotionController>> MotionController::create(const RobotSp
   TrajectoryGeneratorConfig generator_config;
   generator_config.cycle_ns = config.cycle_ns;
   generator_config.capacity = config.trajectory_capacity;
-  generator_config.planning_margin = config.planning_margin;
   generator_config.emergency_deceleration_scale = config.emergency_deceleration_scale;
   Result<std::unique_ptr<TrajectoryGenerator>> generator = TrajectoryGenerator::create(spec, generator_config);
   if (!generator.ok()) return generator.error();

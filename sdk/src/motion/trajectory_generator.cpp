@@ -15,6 +15,7 @@
 #include "rlw/kinematics/dgm.hpp"
 #include "rlw/kinematics/igm.hpp"
 #include "rlw/kinematics/jacobian.hpp"
+#include "rlw/motion/location_tangents.hpp"
 
 namespace rlw {
 namespace {
@@ -22,22 +23,28 @@ namespace {
 constexpr int kMaxSamplesPerSegment = 16;
 constexpr double kSampleSpacingMm = 2.0;      // of path parameter s between profile samples
 constexpr double kMinKnotSpacingMm = 1e-6;    // locations closer than this coincide
+constexpr double kSampleTurnRad = 0.035;      // and every ≤ 2° of rotation
 constexpr double kChangeShare = 0.5;          // of each acceleration bound kept for d|dx/ds|/ds terms
 constexpr double kMaxJointStepRad = 0.35;     // a joint turning more between two samples means the
                                               // path passes a singularity of the configuration
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr std::uint64_t kHistory = 3;         // locations kept behind the tool: the tangent windows reach back 3
+
+// n − k, or 0.
+std::uint64_t back(std::uint64_t n, std::uint64_t k) noexcept { return n > k ? n - k : 0; }
 
 // The path parameter moves by the trapezoidal rule, s_k+1 = s_k + Ts (σ_k + σ_k+1) / 2, so that a
 // constant deceleration follows the continuous braking curve exactly and the reported joint
 // velocities are consistent with the joint positions (docs/motion.md).
 
-// Largest σ_k+1 such that, after this step, braking at α still reaches `beta` at distance d from
-// s_k (d − Ts (σ_k + σ')/2 ≥ (σ'² − β²) / 2α, solved for σ').
+// Largest σ_k+1 such that, after this step, braking at α still slows to `beta` within the distance
+// d from s_k: d − Ts (σ_k + σ')/2 ≥ (σ'² − β²) / 2α, solved for σ' — or β itself, which is never
+// too fast for a place that lies at β or beyond.
 double brakeCap(double beta, double alpha, double d, double sigma, double ts) noexcept {
   const double at = alpha * ts;
   const double c = beta * beta + 2.0 * alpha * d - at * sigma;
-  if (c <= 0.0) return 0.0;
-  return 0.5 * (-at + std::sqrt(at * at + 4.0 * c));
+  if (c <= 0.0) return beta;
+  return std::max(beta, 0.5 * (-at + std::sqrt(at * at + 4.0 * c)));
 }
 
 // The exact discrete braking law (the ERRATA's eq. 6.22/6.24, discretised). A discrete stop from σ
@@ -73,7 +80,7 @@ class TrajectoryGenerator::Impl {
     Equipment equipment;
     double s = 0.0;                                   // path parameter of this location
     JointVector joints = JointVector::Zero();
-    Eigen::Vector3d tangent = Eigen::Vector3d::Zero();  // dp/ds
+    Eigen::Vector3d tangent = Eigen::Vector3d::Zero();  // dp/ds: unit, or zero where the position rests
     Eigen::Vector3d rate = Eigen::Vector3d::Zero();     // body angular velocity per unit s
     bool frozen = false;  // tangent and rate fixed: a segment that uses them has been entered
   };
@@ -81,6 +88,8 @@ class TrajectoryGenerator::Impl {
   struct Sample {
     double s = 0.0;
     double sigma_lim = 0.0;        // largest ds/dt here
+    double sigma_rest = 0.0;       // the same without the linear and angular speed bounds, which the
+                                   // cycle evaluates exactly where each step ends
     double alpha_acc = 0.0;        // largest d(ds/dt)/dt, speeding up
     double alpha_dec = 0.0;        // largest deceleration, all bounds
     double alpha_dec_path = 0.0;   // the descriptor's bounds only (scaled for the emergency ramp)
@@ -94,6 +103,8 @@ class TrajectoryGenerator::Impl {
     Eigen::Quaterniond q0 = Eigen::Quaterniond::Identity();
     Eigen::Quaterniond q1 = Eigen::Quaterniond::Identity();
     Eigen::Quaterniond a = Eigen::Quaterniond::Identity();  // squad intermediate at the start
+    Eigen::Vector3d log_q0_q1 = Eigen::Vector3d::Zero();    // log(q0⁻¹ q1) and log(a⁻¹ b), so that
+    Eigen::Vector3d log_a_b = Eigen::Vector3d::Zero();      // the cycle evaluates squad with one log
     Eigen::Quaterniond b = Eigen::Quaterniond::Identity();  // and at the end
     double delta = 1.0;
     int samples = 2;  // K: samples 0…K at λ = j / K
@@ -107,7 +118,7 @@ class TrajectoryGenerator::Impl {
       : spec_(spec),
         config_(config),
         ts_(nsToSeconds(config.cycle_ns)),
-        locations_(config.capacity),
+        locations_(config.capacity + kHistory),
         segments_(config.capacity) {}
 
   Status start(const Tool& tool, const Frame& frame, const Configuration& configuration, const JointVector& q_now,
@@ -123,18 +134,37 @@ class TrajectoryGenerator::Impl {
   bool stopped() const noexcept { return stopped_; }
 
  private:
-  Location& location(std::uint64_t k) noexcept { return locations_[k % config_.capacity]; }
+  Location& location(std::uint64_t k) noexcept { return locations_[k % locations_.size()]; }
   Segment& segment(std::uint64_t k) noexcept { return segments_[k % config_.capacity]; }
 
   Pose flangeOf(const Pose& T_F_T) const noexcept { return T_B_F_ * T_F_T * T_T_N_; }
   Status appendLocations(std::span<const PathPoint> points);
-  void computeRates(std::uint64_t k) noexcept;
+  bool entered(std::uint64_t k) noexcept { return k < current_ || (k == current_ && location(k + 1).frozen); }
+  void replan(std::uint64_t from) noexcept;
+  void computeTangent(std::uint64_t k) noexcept;
+  void computeRate(std::uint64_t k) noexcept;
   void computeSegment(std::uint64_t k) noexcept;
+  double speedCap(double s_at) noexcept;
+  struct StepProfile {
+    double alpha_acc = kInfinity;
+    double alpha_dec = kInfinity;
+    double sigma_rest = kInfinity;
+  };
+  StepProfile stepProfile(double s0, double s1) noexcept;
   void propagateBraking(std::uint64_t earliest_changed) noexcept;
   void updateTarget() noexcept;
   void finish() noexcept;
+  // squad(q0, q1, a, b, λ) (eq. 6.11) = slerp(slerp(q0, q1, λ), slerp(a, b, λ), 2λ(1 − λ)), with the
+  // two outer slerps' logarithms computed once per segment.
+  static Eigen::Quaterniond orientationAt(const Segment& g, double lambda) noexcept {
+    const Eigen::Quaterniond p = g.q0 * quaternionExp(lambda * g.log_q0_q1);
+    const Eigen::Quaterniond r = g.a * quaternionExp(lambda * g.log_a_b);
+    Eigen::Quaterniond q = p * quaternionExp(2.0 * lambda * (1.0 - lambda) * quaternionLog(p.conjugate() * r));
+    q.normalize();
+    return q;
+  }
   Pose poseAt(const Segment& g, double lambda) const noexcept {
-    return {g.position.value(lambda), squad(g.q0, g.q1, g.a, g.b, lambda)};
+    return {g.position.value(lambda), orientationAt(g, lambda)};
   }
 
   RobotSpec spec_;
@@ -275,14 +305,12 @@ Status TrajectoryGenerator::Impl::appendLocations(std::span<const PathPoint> poi
     l.equipment = point.equipment;
     const double chord = (l.p - previous->p).norm();
     const double turn = angularDistance(previous->q, l.q);
-    const double delta = std::hypot(chord, TrajectoryGenerator::kRotationLengthMm * turn);
-    if (delta < kMinKnotSpacingMm) {
+    if (std::hypot(chord, TrajectoryGenerator::kRotationLengthMm * turn) < kMinKnotSpacingMm) {
       return Error::format(ErrorKind::kInvalidArgument,
                            "location {} coincides with the one before it ({:.2e} mm, {:.2e} deg apart); give "
                            "distinct locations",
                            i, chord, radToDeg(turn));
     }
-    l.s = previous->s + delta;
     const Result<JointVector> q = igm(spec_, flangeOf(point.T_F_T), configuration_, previous->joints);
     if (!q.ok()) {
       return Error::format(q.error().kind(), "location {} cannot be reached in the {} configuration: {}", i,
@@ -293,57 +321,81 @@ Status TrajectoryGenerator::Impl::appendLocations(std::span<const PathPoint> poi
     previous = &fresh.back();
   }
 
-  // Commit.
+  // Commit, then plan again what the new locations change.
   const std::uint64_t old_last = end_ - 1;
   for (const Location& l : fresh) location(end_++) = l;
-  // The tangents and rates that the new locations change: the old last one's (unless frozen) and
-  // the new ones'; then every segment that uses a changed one and has not been entered.
-  for (std::uint64_t k = old_last; k < end_; ++k) computeRates(k);
-  const std::uint64_t first_changed = (old_last > first_ && !location(old_last).frozen) ? old_last - 1 : old_last;
-  for (std::uint64_t k = std::max(first_changed, current_); k + 1 < end_; ++k) {
-    if (k == current_ && active_ && (s_ > location(k).s || sigma_ > 0.0)) continue;  // entered: keep
-    computeSegment(k);
-  }
-  propagateBraking(first_changed);
-  updateTarget();
+  replan(old_last);
   return {};
 }
 
-void TrajectoryGenerator::Impl::computeRates(std::uint64_t k) noexcept {
+// What a new location changes, and the order it is derived in (docs/motion.md, "Path shape"): the
+// tangent at a location depends on the positions of the three on either side; a segment's knot
+// spacing on the tangents at its ends; a location's rate on the spacings of the two segments on
+// either side; a segment on the tangents, rates and spacing at its ends. `from` is the first
+// location whose neighbourhood changed. Nothing the tool has entered changes.
+void TrajectoryGenerator::Impl::replan(std::uint64_t from) noexcept {
+  for (std::uint64_t k = std::max(current_, back(from, 3)); k < end_; ++k) computeTangent(k);
+  // The ends mirror their neighbour's tangent, so they come after the inner locations.
+  if (end_ >= 2) {
+    Location& last = location(end_ - 1);
+    if (!last.frozen) last.tangent = endTangent(last.p - location(end_ - 2).p, location(end_ - 2).tangent);
+    Location& first = location(0);
+    if (current_ == 0 && !first.frozen) first.tangent = endTangent(location(1).p - first.p, location(1).tangent);
+  }
+  // Knot spacings, and the path parameter of every location after them.
+  const std::uint64_t spaced = std::max(current_, back(from, 4));
+  for (std::uint64_t k = spaced; k + 1 < end_; ++k) {
+    if (entered(k)) continue;
+    const Location& l0 = location(k);
+    const Location& l1 = location(k + 1);
+    const Eigen::Vector3d chord = l1.p - l0.p;
+    const double turn = angularDistance(l0.q, l1.q);
+    const double delta = chord.norm() >= kStillChordMm
+                             ? hermiteTangentLength(chord, l0.tangent, l1.tangent)
+                             : std::hypot(chord.norm(), TrajectoryGenerator::kRotationLengthMm * turn);
+    location(k + 1).s = l0.s + delta;
+  }
+  for (std::uint64_t k = std::max(current_, back(from, 5)); k < end_; ++k) computeRate(k);
+  const std::uint64_t first_changed = std::max(current_, back(from, 6));
+  for (std::uint64_t k = first_changed; k + 1 < end_; ++k) {
+    if (!entered(k)) computeSegment(k);
+  }
+  propagateBraking(first_changed);
+  updateTarget();
+}
+
+void TrajectoryGenerator::Impl::computeTangent(std::uint64_t k) noexcept {
+  Location& l = location(k);
+  if (l.frozen || k == 0 || k + 1 >= end_) return;  // the ends are mirrored in replan()
+  const std::uint64_t oldest = back(current_, kHistory);
+  TangentWindow w;
+  w.before = static_cast<int>(std::min<std::uint64_t>(3, k - oldest));
+  w.after = static_cast<int>(std::min<std::uint64_t>(3, end_ - 1 - k));
+  for (int i = -w.before; i <= w.after; ++i) {
+    w.p[static_cast<std::size_t>(3 + i)] = location(static_cast<std::uint64_t>(static_cast<std::int64_t>(k) + i)).p;
+  }
+  l.tangent = locationTangent(w);
+}
+
+void TrajectoryGenerator::Impl::computeRate(std::uint64_t k) noexcept {
   Location& l = location(k);
   if (l.frozen) return;
-  const bool has_prev = k > first_ && k > 0;
-  const bool has_next = k + 1 < end_;
-  if (!has_prev && !has_next) return;
-  // Chord slopes per unit s on either side, and the three-point (Bessel) combination.
-  Eigen::Vector3d dp_in = Eigen::Vector3d::Zero();
-  Eigen::Vector3d dp_out = Eigen::Vector3d::Zero();
-  Eigen::Vector3d w_in = Eigen::Vector3d::Zero();
-  Eigen::Vector3d w_out = Eigen::Vector3d::Zero();
-  double h_in = 0.0;
-  double h_out = 0.0;
-  if (has_prev) {
-    const Location& p = location(k - 1);
-    h_in = l.s - p.s;
-    dp_in = (l.p - p.p) / h_in;
-    w_in = -2.0 * quaternionLog(l.q.conjugate() * p.q) / h_in;  // body frame at l
-  }
-  if (has_next) {
-    const Location& n = location(k + 1);
-    h_out = n.s - l.s;
-    dp_out = (n.p - l.p) / h_out;
-    w_out = 2.0 * quaternionLog(l.q.conjugate() * n.q) / h_out;
-  }
-  if (!has_prev) {
-    l.tangent = dp_out;
-    l.rate = w_out;
-  } else if (!has_next) {
-    l.tangent = dp_in;
-    l.rate = w_in;
-  } else {
-    l.tangent = (h_out * dp_in + h_in * dp_out) / (h_in + h_out);
-    l.rate = (h_out * w_in + h_in * w_out) / (h_in + h_out);
-  }
+  // The rotation rates per unit s of the segments ending and starting at k, in the frame F.
+  const std::uint64_t oldest = back(current_, kHistory);
+  RateWindow w;
+  const auto rate = [&](std::uint64_t a, Eigen::Vector3d& rate_out, double& h, bool& turns) {
+    const Location& la = location(a);
+    const Location& lb = location(a + 1);
+    const Eigen::Vector3d turn = 2.0 * quaternionLog(lb.q * la.q.conjugate());
+    h = lb.s - la.s;
+    turns = turn.norm() >= kStillTurnRad;
+    rate_out = turn / h;
+  };
+  w.has_in = k > oldest;
+  w.has_out = k + 1 < end_;
+  if (w.has_in) rate(k - 1, w.w_in, w.h_in, w.turns_in);
+  if (w.has_out) rate(k, w.w_out, w.h_out, w.turns_out);
+  l.rate = l.q.conjugate() * locationRate(w);  // in the body frame at the location, as squad needs
 }
 
 void TrajectoryGenerator::Impl::computeSegment(std::uint64_t k) noexcept {
@@ -358,10 +410,13 @@ void TrajectoryGenerator::Impl::computeSegment(std::uint64_t k) noexcept {
   g.q1 = l1.q;
   g.a = l0.q * quaternionExp(0.5 * (0.5 * g.delta * l0.rate - quaternionLog(l0.q.conjugate() * l1.q)));
   g.b = l1.q * quaternionExp(0.5 * (-0.5 * g.delta * l1.rate - quaternionLog(l1.q.conjugate() * l0.q)));
-  g.samples = std::clamp(static_cast<int>(std::ceil(g.delta / kSampleSpacingMm)), 2, kMaxSamplesPerSegment);
+  g.log_q0_q1 = quaternionLog(g.q0.conjugate() * g.q1);
+  g.log_a_b = quaternionLog(g.a.conjugate() * g.b);
+  const double turn = angularDistance(l0.q, l1.q);
+  g.samples = std::clamp(static_cast<int>(std::ceil(std::max(g.delta / kSampleSpacingMm, turn / kSampleTurnRad))), 2,
+                         kMaxSamplesPerSegment);
   g.blocked = -1;
 
-  const double mu = config_.planning_margin;
   const MotionDescriptor& d = l1.motion;  // the descriptor of the segment ending at l1
   const JointLimits& lim = spec_.limits;
   const Eigen::Matrix3d R_B_F = T_B_F_.rotationMatrix();
@@ -418,11 +473,15 @@ void TrajectoryGenerator::Impl::computeSegment(std::uint64_t k) noexcept {
 
   // Second pass: caps and accelerations. A term x(s)·σ has the rate of change ẋ = σ̇ x + σ² dx/ds;
   // σ² |dx/ds| is held below kChangeShare of the bound, and σ̇ gets what is left.
+  // The steeper of the two one-sided slopes, so that a kink between samples is not averaged away.
   const auto slope = [&](const auto& values, int j) {
-    const int a = std::max(0, j - 1);
-    const int b = std::min(g.samples, j + 1);
-    return std::abs(values[static_cast<std::size_t>(b)] - values[static_cast<std::size_t>(a)]) /
-           (g.profile[static_cast<std::size_t>(b)].s - g.profile[static_cast<std::size_t>(a)].s);
+    double steepest = 0.0;
+    for (const int a : {j - 1, j}) {
+      if (a < 0 || a + 1 > g.samples) continue;
+      const auto u = static_cast<std::size_t>(a);
+      steepest = std::max(steepest, std::abs(values[u + 1] - values[u]) / (g.profile[u + 1].s - g.profile[u].s));
+    }
+    return steepest;
   };
   std::array<std::array<double, kMaxSamplesPerSegment + 1>, kJointCount> rho{};
   for (int i = 0; i < kJointCount; ++i) {
@@ -434,7 +493,7 @@ void TrajectoryGenerator::Impl::computeSegment(std::uint64_t k) noexcept {
     const auto u = static_cast<std::size_t>(j);
     Sample& smp = g.profile[u];
     if (g.blocked >= 0 && j >= g.blocked) {
-      smp.sigma_lim = smp.alpha_acc = 0.0;
+      smp.sigma_lim = smp.sigma_rest = smp.alpha_acc = 0.0;
       smp.alpha_dec = smp.alpha_dec_path = smp.alpha_dec_joint = kInfinity;
       continue;
     }
@@ -443,26 +502,29 @@ void TrajectoryGenerator::Impl::computeSegment(std::uint64_t k) noexcept {
       bool joint;
     };
     std::array<Term, 2 + kJointCount> terms{};
-    terms[0] = {gp[u], slope(gp, j), mu * d.linear_velocity_mm_s, mu * d.linear_acceleration_mm_s2,
-                mu * d.linear_deceleration_mm_s2, false};
-    terms[1] = {gr[u], slope(gr, j), mu * d.angular_velocity_rad_s, mu * d.angular_acceleration_rad_s2,
-                mu * d.angular_deceleration_rad_s2, false};
+    terms[0] = {gp[u], slope(gp, j), d.linear_velocity_mm_s, d.linear_acceleration_mm_s2,
+                d.linear_deceleration_mm_s2, false};
+    terms[1] = {gr[u], slope(gr, j), d.angular_velocity_rad_s, d.angular_acceleration_rad_s2,
+                d.angular_deceleration_rad_s2, false};
     for (int i = 0; i < kJointCount; ++i) {
       const auto& r = rho[static_cast<std::size_t>(i)];
-      terms[static_cast<std::size_t>(2 + i)] = {r[u], slope(r, j), mu * lim.max_velocity_rad_s[i],
-                                                mu * lim.max_acceleration_rad_s2[i], mu * lim.max_acceleration_rad_s2[i],
-                                                true};
+      terms[static_cast<std::size_t>(2 + i)] = {r[u], slope(r, j), lim.max_velocity_rad_s[i],
+                                                lim.max_acceleration_rad_s2[i], lim.max_acceleration_rad_s2[i], true};
     }
+    // The tool's speed bounds (terms 0 and 1) go into sigma_lim only: the cycle applies them exactly.
     double sigma = kInfinity;
-    for (const Term& t : terms) {
-      if (t.x > 1e-12) sigma = std::min(sigma, t.v / t.x);
-      if (t.dx > 1e-12) sigma = std::min(sigma, std::sqrt(kChangeShare * std::min(t.acc, t.dec) / t.dx));
+    double rest = kInfinity;
+    for (std::size_t t = 0; t < terms.size(); ++t) {
+      const Term& term = terms[t];
+      if (term.x > 1e-12) (t < 2 ? sigma : rest) = std::min(t < 2 ? sigma : rest, term.v / term.x);
+      if (term.dx > 1e-12) rest = std::min(rest, std::sqrt(kChangeShare * std::min(term.acc, term.dec) / term.dx));
     }
-    smp.sigma_lim = sigma;
+    smp.sigma_rest = rest;
+    smp.sigma_lim = std::min(sigma, rest);
     smp.alpha_acc = smp.alpha_dec_path = smp.alpha_dec_joint = kInfinity;
     for (const Term& t : terms) {
       if (t.x <= 1e-12) continue;
-      const double change = sigma * sigma * t.dx;
+      const double change = smp.sigma_lim * smp.sigma_lim * t.dx;
       smp.alpha_acc = std::min(smp.alpha_acc, (t.acc - change) / t.x);
       double& dec = t.joint ? smp.alpha_dec_joint : smp.alpha_dec_path;
       dec = std::min(dec, (t.dec - change) / t.x);
@@ -470,10 +532,11 @@ void TrajectoryGenerator::Impl::computeSegment(std::uint64_t k) noexcept {
     smp.alpha_dec = std::min(smp.alpha_dec_path, smp.alpha_dec_joint);
   }
   // The sample shared with the previous segment takes the stricter of the two.
-  if (k > first_ && k > current_) {
+  if (k > current_) {
     Sample& mine = g.profile[0];
     Sample& theirs = segment(k - 1).profile[static_cast<std::size_t>(segment(k - 1).samples)];
     mine.sigma_lim = theirs.sigma_lim = std::min(mine.sigma_lim, theirs.sigma_lim);
+    mine.sigma_rest = theirs.sigma_rest = std::min(mine.sigma_rest, theirs.sigma_rest);
     mine.alpha_acc = theirs.alpha_acc = std::min(mine.alpha_acc, theirs.alpha_acc);
     mine.alpha_dec = theirs.alpha_dec = std::min(mine.alpha_dec, theirs.alpha_dec);
     mine.alpha_dec_path = theirs.alpha_dec_path = std::min(mine.alpha_dec_path, theirs.alpha_dec_path);
@@ -498,6 +561,64 @@ void TrajectoryGenerator::Impl::propagateBraking(std::uint64_t earliest_changed)
     }
     if (k <= std::max(first_, current_) || (k < earliest_changed && g.profile[0].beta == before)) break;
   }
+}
+
+// The smallest accelerations and caps of the profile over [s0, s1]: interpolated (linearly in s)
+// at both ends, and at every sample between them (at most kMaxLookaheadSamples).
+TrajectoryGenerator::Impl::StepProfile TrajectoryGenerator::Impl::stepProfile(double s0, double s1) noexcept {
+  StepProfile out;
+  const auto take = [&](const Sample& a, const Sample& b, double at) {
+    const double t = b.s > a.s ? std::clamp((at - a.s) / (b.s - a.s), 0.0, 1.0) : 0.0;
+    out.alpha_acc = std::min(out.alpha_acc, (1.0 - t) * a.alpha_acc + t * b.alpha_acc);
+    out.alpha_dec = std::min(out.alpha_dec, (1.0 - t) * a.alpha_dec + t * b.alpha_dec);
+    out.sigma_rest = std::min(out.sigma_rest, (1.0 - t) * a.sigma_rest + t * b.sigma_rest);
+  };
+  std::uint64_t k = current_;
+  const Segment* g = &segment(k);
+  int j = std::clamp(static_cast<int>((s0 - g->profile[0].s) / g->delta * g->samples), 0, g->samples - 1);
+  take(g->profile[static_cast<std::size_t>(j)], g->profile[static_cast<std::size_t>(j + 1)], s0);
+  for (std::size_t looked = 0; looked < TrajectoryGenerator::kMaxLookaheadSamples; ++looked) {
+    const Sample& a = g->profile[static_cast<std::size_t>(j)];
+    const Sample& b = g->profile[static_cast<std::size_t>(j + 1)];
+    if (s1 <= b.s) {
+      take(a, b, s1);
+      break;
+    }
+    take(a, b, b.s);  // a sample inside the step
+    if (j + 1 < g->samples) {
+      ++j;
+    } else if (k + 2 < end_) {
+      g = &segment(++k);
+      j = 0;
+    } else {
+      break;
+    }
+  }
+  return out;
+}
+
+// The largest ds/dt at which the tool's linear and angular speeds are within the bounds of the
+// segment that contains s_at, evaluated there exactly: |dp/ds| from the Hermite derivative, |dr/ds|
+// from squad over δλ = 1e-6.
+double TrajectoryGenerator::Impl::speedCap(double s_at) noexcept {
+  std::uint64_t k = current_;
+  for (std::size_t looked = 0; looked < TrajectoryGenerator::kMaxLookaheadSamples && k + 2 < end_ &&
+                               s_at > location(k + 1).s;
+       ++looked) {
+    ++k;
+  }
+  const Segment& g = segment(k);
+  const double lambda = std::clamp((s_at - location(k).s) / g.delta, 0.0, 1.0);
+  const double la = std::min(lambda, 1.0 - 1e-6);
+  const double dp_ds = g.position.derivative(lambda).norm() / g.delta;
+  const double dr_ds =
+      rotationVector(orientationAt(g, la).conjugate() * orientationAt(g, la + 1e-6)).norm() /
+      (1e-6 * g.delta);
+  const MotionDescriptor& d = location(k + 1).motion;
+  double cap = kInfinity;
+  if (dp_ds > 1e-12) cap = d.linear_velocity_mm_s / dp_ds;
+  if (dr_ds > 1e-12) cap = std::min(cap, d.angular_velocity_rad_s / dr_ds);
+  return cap;
 }
 
 void TrajectoryGenerator::Impl::updateTarget() noexcept {
@@ -562,17 +683,18 @@ bool TrajectoryGenerator::Impl::cycle(Setpoint& sp) noexcept {
     sigma_next = std::max(0.0, sigma_ - alpha * ts_);
     sigma_next = std::min(sigma_next, std::max(sigma_ - alpha * ts_, endLaw(s_target_ - s_, sigma_, alpha_end_, ts_)));
   } else {
-    // The profile between its samples: linear in s, here and where this step could end.
-    const auto lerp = [&](double at, auto field) {
-      const double t = std::clamp((at - a.s) / (b.s - a.s), 0.0, 1.0);
-      return (1.0 - t) * a.*field + t * b.*field;
-    };
-    const double alpha_acc = lerp(s_, &Sample::alpha_acc);
-    const double alpha_dec = lerp(s_, &Sample::alpha_dec);
-    const double sigma_up = sigma_ + alpha_acc * ts_;
-    double cap = std::min(lerp(s_, &Sample::sigma_lim), lerp(s_ + ts_ * sigma_up, &Sample::sigma_lim));
-    // Braking toward every sample this step could reach, and the first one beyond.
-    const double reach = s_ + 0.5 * ts_ * (sigma_ + sigma_up);
+    // The profile over the path this step covers: its accelerations, and its caps other than the
+    // tool's speed bounds (joint speeds, the change terms); then those bounds, exactly, where the
+    // step ends.
+    const StepProfile over = stepProfile(s_, s_ + ts_ * sigma_);
+    const double alpha_dec = over.alpha_dec;
+    const double sigma_up = sigma_ + over.alpha_acc * ts_;
+    double sigma_other = std::min(sigma_up, stepProfile(s_, s_ + ts_ * sigma_up).sigma_rest);
+    sigma_other = std::min(sigma_other, speedCap(s_ + 0.5 * ts_ * (sigma_ + sigma_other)));
+    // The braking profile. A sample that this step passes caps the new speed by its β. For one
+    // beyond, the step that passes it must already run at β or slower: braking from this step's end
+    // reaches β one step's worth of path (Ts β) before the sample.
+    const double reach = s_ + 0.5 * ts_ * (sigma_ + sigma_other);
     std::uint64_t k = current_;
     int i = j + 1;
     for (std::size_t looked = 0; looked < TrajectoryGenerator::kMaxLookaheadSamples; ++looked) {
@@ -584,13 +706,16 @@ bool TrajectoryGenerator::Impl::cycle(Setpoint& sp) noexcept {
         continue;
       }
       const Sample& smp = gk.profile[static_cast<std::size_t>(i)];
-      const double alpha = std::min(smp.alpha_dec, gk.profile[static_cast<std::size_t>(i - 1)].alpha_dec);
-      cap = std::min(cap, brakeCap(smp.beta, alpha, smp.s - s_, sigma_, ts_));
-      if (smp.s > reach) break;
+      if (smp.s <= reach) {
+        sigma_other = std::min(sigma_other, smp.beta);
+      } else {
+        const double alpha = std::min(smp.alpha_dec, gk.profile[static_cast<std::size_t>(i - 1)].alpha_dec);
+        sigma_other = std::min(sigma_other, brakeCap(smp.beta, alpha, smp.s - s_ - ts_ * smp.beta, sigma_, ts_));
+        if (smp.s > reach + ts_ * sigma_other) break;
+      }
       ++i;
     }
     const double sigma_end = endLaw(s_target_ - s_, sigma_, alpha_end_, ts_);
-    const double sigma_other = std::min(sigma_up, cap);
     if (sigma_end < sigma_other) decelerating_ = true;
     sigma_next = std::min(sigma_other, sigma_end);
     // Never brake harder than the bounds allow (the profile makes this a no-op in practice), except
@@ -607,7 +732,10 @@ bool TrajectoryGenerator::Impl::cycle(Setpoint& sp) noexcept {
     first_ = current_;
     g = &segment(current_);
   }
+  // The segment the tool is in and the next one keep their shape: an append changes nothing the
+  // speed of this cycle was planned on.
   location(current_).frozen = location(current_ + 1).frozen = true;
+  if (current_ + 2 < end_) location(current_ + 2).frozen = true;
   const double lambda = std::clamp((s_next - location(current_).s) / g->delta, 0.0, 1.0);
   const Pose T_F_T = poseAt(*g, lambda);
   const Result<JointVector> q = igm(spec_, flangeOf(T_F_T), configuration_, q_);
@@ -676,11 +804,10 @@ TrajectoryGenerator::~TrajectoryGenerator() = default;
 Result<std::unique_ptr<TrajectoryGenerator>> TrajectoryGenerator::create(const RobotSpec& spec,
                                                                         const TrajectoryGeneratorConfig& config) {
   if (const Status valid = spec.validate(); !valid) return valid.error();
-  if (config.cycle_ns <= 0 || config.capacity < 2 || !(config.planning_margin > 0.0 && config.planning_margin <= 1.0) ||
-      !(config.emergency_deceleration_scale >= 1.0)) {
+  if (config.cycle_ns <= 0 || config.capacity < 2 || !(config.emergency_deceleration_scale >= 1.0)) {
     return Error(ErrorKind::kInvalidArgument,
-                 "trajectory generator: the cycle must be positive, the capacity at least 2, the planning margin in "
-                 "(0, 1] and the emergency scale at least 1");
+                 "trajectory generator: the cycle must be positive, the capacity at least 2 and the emergency scale "
+                 "at least 1");
   }
   return std::unique_ptr<TrajectoryGenerator>(new TrajectoryGenerator(std::make_unique<Impl>(spec, config)));
 }

@@ -13,6 +13,7 @@
 #include "rlw/kinematics/dgm.hpp"
 #include "rlw/kinematics/igm.hpp"
 #include "rlw/motion/motion_controller.hpp"
+#include "rlw/motion/motion_experiments.hpp"
 #include "rlw/seam/standard_seam.hpp"
 
 namespace rlw::test {
@@ -51,29 +52,11 @@ inline std::unique_ptr<MotionController> controllerAt(const Pose& T_F_T) {
   return std::move(*c);
 }
 
-/// The thesis' line experiment (6.4.4): locations at 0, 50, 150, 200, 300 mm, segment speeds 50,
-/// 100, 25, 100 mm/s, 1 m/s².
-inline std::vector<PathPoint> linePath() {
-  const double x[] = {50, 150, 200, 300};
-  const double v[] = {50, 100, 25, 100};
-  std::vector<PathPoint> points;
-  for (int i = 0; i < 4; ++i) points.push_back({toolAt(x[i], 0), descriptor(v[i]), {}});
-  return points;
-}
+/// The thesis' line experiment (6.4.4, rlw/motion/motion_experiments.hpp) from toolAt(0, 0).
+inline std::vector<PathPoint> linePath() { return lineExperimentPath().points; }
 
-/// The thesis' corner experiment: 7 locations, a 90° corner of radius 50 mm, the orientation
-/// turning 90° about z in it; 100 mm/s, 60 deg/s, 1 m/s².
-inline std::vector<PathPoint> cornerPath() {
-  const double r = 50.0;
-  std::vector<PathPoint> points;
-  points.push_back({toolAt(60, 0), descriptor(100), {}});
-  for (int k = 0; k <= 4; ++k) {
-    const double phi = degToRad(22.5 * k);
-    points.push_back({toolAt(100 + r * std::sin(phi), r - r * std::cos(phi), 22.5 * k), descriptor(100), {}});
-  }
-  points.push_back({toolAt(150, 100, 90), descriptor(100), {}});
-  return points;
-}
+/// The thesis' corner experiment from toolAt(0, 0), in the work frame (not turned).
+inline std::vector<PathPoint> cornerPath() { return cornerExperimentPath().points; }
 
 struct Recorded {
   std::vector<Setpoint> setpoints;

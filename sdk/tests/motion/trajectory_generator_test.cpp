@@ -3,6 +3,7 @@
 // rest exactly on the last one (rlw/motion/trajectory_generator.hpp via MotionController).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -108,13 +109,15 @@ Figures measure(const Pose& start, const std::vector<PathPoint>& path, const tes
   return f;
 }
 
+// The bounds hold to the discrete cycle's rounding: a speed at most 0.5 % over at a cycle, an
+// acceleration at most 2 % (docs/motion.md, "Speed").
 void expectWithinBounds(const Figures& f) {
-  EXPECT_LE(f.worst_speed_ratio, 1.0);
-  EXPECT_LE(f.worst_rotation_ratio, 1.0);
-  EXPECT_LE(f.worst_acceleration_ratio, 1.0);
-  EXPECT_LE(f.worst_angular_acceleration_ratio, 1.0);
-  EXPECT_LE(f.worst_joint_velocity_ratio, 1.0);
-  EXPECT_LE(f.worst_joint_acceleration_ratio, 1.0);
+  EXPECT_LE(f.worst_speed_ratio, 1.005);
+  EXPECT_LE(f.worst_rotation_ratio, 1.005);
+  EXPECT_LE(f.worst_acceleration_ratio, 1.02);
+  EXPECT_LE(f.worst_angular_acceleration_ratio, 1.02);
+  EXPECT_LE(f.worst_joint_velocity_ratio, 1.005);
+  EXPECT_LE(f.worst_joint_acceleration_ratio, 1.02);
   // The trapezoid rule's own error, Ts³ |d³q/dt³| / 12, is a few 1e-6 rad where the speed profile bends.
   EXPECT_LT(f.worst_joint_consistency_rad, 2e-5);
   EXPECT_LT(f.worst_location_miss_mm, 1e-3);
@@ -145,7 +148,7 @@ TEST(TrajectoryGenerator, LineExperimentKeepsEverySegmentsSpeed) {
   for (std::size_t k = 0; k < r.tool.size(); ++k) {
     const double x = r.tool[k].position().x();
     if (k > 0 && x > 150.0 + 1e-6 && x < 200.0 - 1e-6) {
-      EXPECT_LE(r.tool[k].distanceTo(r.tool[k - 1]) / kTs, 25.0 * (1 + 1e-9)) << "cycle " << k;
+      EXPECT_LE(r.tool[k].distanceTo(r.tool[k - 1]) / kTs, 25.0 * 1.005) << "cycle " << k;
     }
   }
 }
@@ -251,10 +254,10 @@ TEST(TrajectoryGenerator, StopDeceleratesAlongThePathWithinTheBound) {
       previous = sp.linear_speed_mm_s;
     }
     const double bound = emergency ? 3000.0 : 1000.0;  // the descriptor's, or 3× on the emergency ramp
-    EXPECT_LE(worst_deceleration, bound) << emergency;
-    EXPECT_GT(worst_deceleration, 0.9 * 0.98 * bound) << emergency;  // and it does use the ramp
+    EXPECT_LE(worst_deceleration, 1.02 * bound) << emergency;
+    EXPECT_GT(worst_deceleration, 0.98 * bound) << emergency;  // and it does use the ramp
     const double stopping_time = static_cast<double>(r.setpoints.size()) * kTs;
-    EXPECT_LT(stopping_time, v0 / (0.9 * 0.98 * bound) + 2 * kTs) << emergency;
+    EXPECT_LT(stopping_time, v0 / (0.98 * bound) + 2 * kTs) << emergency;
     EXPECT_EQ(c->lastStop(), emergency ? StopReason::kEmergencyStop : StopReason::kStopRequested);
     EXPECT_FALSE(c->moving());
   }
@@ -283,7 +286,7 @@ TEST(TrajectoryGenerator, APathLeavingTheJointRangeStopsBeforeItWithATypedError)
   EXPECT_TRUE(spec.limits.contains(sps.back().q_rad));
   for (std::size_t k = 1; k < sps.size(); ++k) {
     const double dv = std::abs(sps[k].linear_speed_mm_s - sps[k - 1].linear_speed_mm_s) / kTs;
-    EXPECT_LE(dv, 1000.0) << k;
+    EXPECT_LE(dv, 1020.0) << k;
   }
 }
 
@@ -302,6 +305,123 @@ TEST(TrajectoryGenerator, JointVelocityLimitsSlowAFastRotationDown) {
   EXPECT_GT(std::max(f.worst_joint_velocity_ratio, f.worst_joint_acceleration_ratio), 0.9);
   EXPECT_LT(f.worst_rotation_ratio, 0.9);         // well below the 1000 deg/s allowed
   expectAtRestOn(r, path.back().T_F_T);
+}
+
+
+// Chord speeds of a recorded run, one per cycle (the first from the start pose).
+std::vector<double> chordSpeeds(const Pose& start, const test::Recorded& r) {
+  std::vector<double> v;
+  Pose previous = start;
+  for (const Pose& p : r.tool) {
+    v.push_back(p.distanceTo(previous) / kTs);
+    previous = p;
+  }
+  return v;
+}
+
+TEST(TrajectoryGenerator, TheLineRunsEachSegmentAtItsProgrammedSpeed) {
+  const Pose start = toolAt(0, 0);
+  auto c = test::controllerAt(start);
+  const std::vector<PathPoint> path = linePath();
+  ASSERT_TRUE(c->startTrajectory(laserTool(), workFrame(), path).ok());
+  const test::Recorded r = test::runToRest(*c);
+  const std::vector<double> v = chordSpeeds(start, r);
+  const double ends[] = {0, 50, 150, 200, 300};
+  for (int seg = 0; seg < 4; ++seg) {
+    const double programmed = path[static_cast<std::size_t>(seg)].motion.linear_velocity_mm_s;
+    // Cycles inside the segment whose chord speed has not changed over the last three cycles.
+    double sum = 0;
+    int count = 0;
+    for (std::size_t k = 3; k < v.size(); ++k) {
+      const double x = r.tool[k].position().x();
+      if (x <= ends[seg] || r.tool[k - 1].position().x() <= ends[seg] || x >= ends[seg + 1]) continue;
+      if (std::abs(v[k] - v[k - 1]) > 1e-3 || std::abs(v[k - 1] - v[k - 2]) > 1e-3) continue;
+      EXPECT_GE(v[k], 0.999 * programmed) << "segment " << seg << " cycle " << k;
+      EXPECT_LE(v[k], 1.005 * programmed) << "segment " << seg << " cycle " << k;
+      EXPECT_NEAR(r.setpoints[k].linear_speed_mm_s, programmed, 1e-3 * programmed) << seg << " cycle " << k;
+      sum += v[k];
+      ++count;
+    }
+    ASSERT_GT(count, 10) << "segment " << seg << " never ran at a constant speed";
+    EXPECT_NEAR(sum / count, programmed, 1e-3 * programmed) << "segment " << seg;
+  }
+}
+
+TEST(TrajectoryGenerator, TheLineIsStraight) {
+  const Pose start = toolAt(0, 0);
+  auto c = test::controllerAt(start);
+  ASSERT_TRUE(c->startTrajectory(laserTool(), workFrame(), linePath()).ok());
+  const test::Recorded r = test::runToRest(*c);
+  double worst = 0;
+  for (const Setpoint& sp : r.setpoints) worst = std::max(worst, sp.T_F_T.position().tail<2>().norm());
+  for (const Pose& p : r.tool) worst = std::max(worst, p.position().tail<2>().norm());  // through the joints
+  EXPECT_LT(worst, 1e-3);  // 1 µm
+}
+
+// The corner's figures against its programmed geometry (docs/motion.md, "Path shape").
+struct CornerFigures {
+  double leg_deviation_mm = 0;   // from the two straight legs
+  double arc_deviation_mm = 0;   // from the R 50 arc through the arc locations
+  double leg_heading_error_deg = 0;  // on the legs farther than 5 mm from the arc
+  double arc_rotation_per_mm_min = 1e9;  // in the arc's middle segments, deg/mm
+  double arc_rotation_per_mm_max = 0;
+  double arc_speed_min = 1e9;     // mm/s, ibid.
+  double arc_speed_max = 0;
+  double transition_speed_min = 1e9;  // mm/s, in the arc's first and last segments
+};
+
+CornerFigures cornerFigures(const Pose& start, const test::Recorded& r) {
+  const MotionExperimentPath e = cornerExperimentPath();
+  CornerFigures f;
+  const std::vector<double> v = chordSpeeds(start, r);
+  const ProgrammedPiece& arc = e.geometry[1];
+  for (std::size_t k = 0; k < r.tool.size(); ++k) {
+    const Eigen::Vector3d p = r.tool[k].position();
+    const double heading = radToDeg(rotationVector(r.tool[k].orientation()).z());
+    const double along_arc = arc.fractionAt(p);
+    if (along_arc <= 0.0 || along_arc >= 1.0) {
+      f.leg_deviation_mm = std::max(f.leg_deviation_mm, e.distanceToGeometry(p));
+      const bool first_leg = p.x() < 100.0;
+      const double from_arc = first_leg ? 100.0 - p.x() : p.y() - 50.0;
+      if (from_arc > 5.0) {
+        f.leg_heading_error_deg = std::max(f.leg_heading_error_deg, std::abs(heading - (first_leg ? 0.0 : 90.0)));
+      }
+    } else {
+      f.arc_deviation_mm = std::max(f.arc_deviation_mm, arc.distanceTo(p));
+      if (k == 0) continue;
+      if (along_arc > 0.25 && along_arc < 0.75) {
+        const double per_mm = radToDeg(r.tool[k].angleTo(r.tool[k - 1])) / r.tool[k].distanceTo(r.tool[k - 1]);
+        f.arc_rotation_per_mm_min = std::min(f.arc_rotation_per_mm_min, per_mm);
+        f.arc_rotation_per_mm_max = std::max(f.arc_rotation_per_mm_max, per_mm);
+        f.arc_speed_min = std::min(f.arc_speed_min, v[k]);
+        f.arc_speed_max = std::max(f.arc_speed_max, v[k]);
+      } else {
+        f.transition_speed_min = std::min(f.transition_speed_min, v[k]);
+      }
+    }
+  }
+  return f;
+}
+
+TEST(TrajectoryGenerator, TheCornerFollowsItsLegsAndArcAndTurnsOnlyInTheArc) {
+  const Pose start = toolAt(0, 0);
+  auto c = test::controllerAt(start);
+  ASSERT_TRUE(c->startTrajectory(laserTool(), workFrame(), cornerPath()).ok());
+  const test::Recorded r = test::runToRest(*c);
+  const CornerFigures f = cornerFigures(start, r);
+  EXPECT_LT(f.leg_deviation_mm, 1e-3);  // exactly straight, to the IGM's rounding
+  EXPECT_LT(f.arc_deviation_mm, 0.02);
+  EXPECT_LT(f.leg_heading_error_deg, 0.05);
+  // 90° over the arc's 78.54 mm: 1.146°/mm; where the 60°/s bound rules, 52.4 mm/s.
+  const double per_mm = 90.0 / (3.141592653589793 * 25.0);
+  EXPECT_GT(f.arc_rotation_per_mm_min, 0.9 * per_mm);
+  EXPECT_LT(f.arc_rotation_per_mm_max, 1.1 * per_mm);
+  EXPECT_GT(f.arc_speed_min, 0.9 * 60.0 / per_mm);
+  EXPECT_LT(f.arc_speed_max, 1.1 * 60.0 / per_mm);
+  std::printf("corner: legs %.2e mm, arc %.2e mm, leg heading %.2e deg, arc %.4f..%.4f deg/mm at %.2f..%.2f mm/s, "
+              "transition down to %.2f mm/s\n",
+              f.leg_deviation_mm, f.arc_deviation_mm, f.leg_heading_error_deg, f.arc_rotation_per_mm_min,
+              f.arc_rotation_per_mm_max, f.arc_speed_min, f.arc_speed_max, f.transition_speed_min);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "rlw/geometry/pose.hpp"
 #include "rlw/kinematics/robot_spec.hpp"
 #include "rlw/motion/frame.hpp"
+#include "rlw/motion/motion_experiments.hpp"
 #include "rlw/motion/path_point.hpp"
 #include "rlw/motion/tool.hpp"
 
@@ -28,6 +29,9 @@ struct TestTrajectory {
   Pose T_F_T_start;
   /// The locations, each with the descriptor of the segment that ends there.
   std::vector<PathPoint> points;
+  /// The geometry the locations program, in F, where the trajectory has one (the thesis'
+  /// experiments); empty for the random paths.
+  std::vector<ProgrammedPiece> geometry;
 };
 
 /// The thesis' laser tool L (table 5.2).
@@ -36,14 +40,10 @@ Tool conformanceTool();
 /// by the arm's reach over the RX90's (so exactly that placement on an RX90).
 Frame conformanceFrame(const RobotSpec& spec);
 
-/// The line experiment of 6.4.4 (figures 6.5, 6.6): 5 locations on x_H at 0 (the start), 50, 150,
-/// 200 and 300 mm; segment speeds 50, 100, 25 and 100 mm/s; 1 m/s²; no rotation (rotational bounds
-/// 180°/s and 1800°/s²).
+/// The line experiment of 6.4.4 (rlw/motion/motion_experiments.hpp) in H, with its geometry.
 TestTrajectory lineTrajectory(const RobotSpec& spec);
-/// The corner experiment of 6.4.4 (figures 6.7–6.10): 7 locations, 6 segments: 100 mm along x_H, a
-/// 90° arc of radius 50 mm in four segments turning the tool 90° about z_H, 100 mm along y_H;
-/// 100 mm/s, 60°/s, 1 m/s², 600°/s² (RLW's choice; the thesis gives none). Its frame is H turned
-/// −30° about z_H, to keep the arm away from its limits.
+/// The corner experiment of 6.4.4 (ibid.) in H turned −30° about z_H (its T_H_F), to keep the arm
+/// away from its limits, with its geometry.
 TestTrajectory cornerTrajectory(const RobotSpec& spec);
 /// A random smooth path from a seed: `locations` steps of 10 to 20 mm, the heading turning up to
 /// 20° a step (kept within −15° to 45° of x_H), up to ±4 mm out of the plane, the tool tilted up to

@@ -51,9 +51,6 @@ namespace rlw {
 struct MotionControllerConfig {
   Nanoseconds cycle_ns = 4'000'000;     ///< T_s
   std::size_t trajectory_capacity = 512;  ///< locations the Tool Trajectory Buffer holds
-  /// Planning uses this fraction of every bound, so that measured figures stay within the bound
-  /// despite discretisation.
-  double planning_margin = 0.98;
   /// The emergency ramp: the stop deceleration as a multiple of each segment's deceleration bounds
   /// (still within the joint acceleration limits).
   double emergency_deceleration_scale = 3.0;

@@ -46,8 +46,6 @@ namespace rlw {
 struct TrajectoryGeneratorConfig {
   Nanoseconds cycle_ns = 4'000'000;
   std::size_t capacity = 512;
-  /// Planning uses this fraction of every bound.
-  double planning_margin = 0.98;
   /// Emergency stop: this multiple of the segments' deceleration bounds (within joint limits).
   double emergency_deceleration_scale = 3.0;
 };

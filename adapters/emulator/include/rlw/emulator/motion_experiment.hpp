@@ -1,11 +1,6 @@
 // rlw/emulator/motion_experiment.hpp — the two experiments with which thesis 6.4.4 shows the
-// real-time setpoint generator at work, as a robot-independent procedure on IRobot and IClock:
-//
-//   line    five locations on a straight line, at 0, 50, 150, 200 and 300 mm; segment speeds 50,
-//           100, 25 and 100 mm/s; linear acceleration and deceleration 1 m/s² (figures 6.5, 6.6);
-//   corner  seven locations: 100 mm along x, a 90° arc of radius 50 mm turning towards +y in four
-//           segments, 100 mm along y; the orientation turns 90° about z with the path; 100 mm/s,
-//           60 deg/s, 1 m/s² and 600 deg/s² (RLW's choice; the thesis gives none) (figures 6.7–6.10).
+// real-time setpoint generator at work (their paths: rlw/motion/motion_experiments.hpp), as a
+// robot-independent procedure on IRobot and IClock.
 //
 // Both carry the thesis' laser tool (table 5.2) with tool x along the path and tool z along the
 // surface normal (docs/conventions.md), in a product frame H placed like the standard seams
@@ -22,6 +17,7 @@
 #include "rlw/interfaces/i_robot.hpp"
 #include "rlw/interfaces/joint_sample.hpp"
 #include "rlw/motion/frame.hpp"
+#include "rlw/motion/motion_experiments.hpp"
 #include "rlw/motion/path_point.hpp"
 #include "rlw/motion/tool.hpp"
 
@@ -40,6 +36,8 @@ struct MotionExperiment {
   Frame frame;
   /// L1 … Ln, T_F_T. The robot starts at rest on L1, whose motion and equipment are unused.
   std::vector<PathPoint> locations;
+  /// The geometry the locations program (in F).
+  std::vector<ProgrammedPiece> geometry;
 
   static MotionExperiment make(MotionExperimentKind kind);
 };

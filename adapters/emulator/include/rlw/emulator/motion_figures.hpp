@@ -13,7 +13,10 @@
 //                         of the desired and the measured joints (nominal DGM)
 //   constant velocity     the samples at which the speeds have changed by less than
 //                         kSteadyLinearAccelerationMmS2 and kSteadyAngularAccelerationRadS2 per
-//                         second for the last kSteadyWindowNs, while moving
+//                         second for the last kSteadyWindowNs, while moving; split into those at
+//                         which the tool does not turn (ω below kTurningRadS: a straight, thesis
+//                         fig. 6.10's "constant velocity regions") and those at which it turns at
+//                         a steady rate (an arc at the rotational bound)
 #pragma once
 
 #include <span>
@@ -32,6 +35,7 @@ namespace rlw {
 inline constexpr double kSteadyLinearAccelerationMmS2 = 10.0;
 inline constexpr double kSteadyAngularAccelerationRadS2 = degToRad(6.0);
 inline constexpr Nanoseconds kSteadyWindowNs = 48'000'000;
+inline constexpr double kTurningRadS = degToRad(1.0);
 
 /// The desired motion of the tool at one sample, and the flange's tracking error there.
 struct ToolMotion {
@@ -51,8 +55,12 @@ struct MotionFigures {
   double peak_linear_acceleration_mm_s2 = 0.0;
   double peak_angular_acceleration_rad_s2 = 0.0;
   double max_tracking_error_mm = 0.0;
-  /// The largest tracking error at the constant-velocity samples (0 when there are none).
+  /// The largest tracking error at the constant-velocity samples where the tool does not turn (0
+  /// when there are none).
   double max_tracking_error_constant_velocity_mm = 0.0;
+  /// The same where the tool turns at a steady rate: the flange swings round the tool, and a joint
+  /// controller lags the joints' acceleration (0 when there are none).
+  double max_tracking_error_constant_rotation_mm = 0.0;
 };
 
 /// The figures of consecutive samples (one per cycle) of a run.
