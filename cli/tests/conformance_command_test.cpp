@@ -29,8 +29,8 @@ TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
   EXPECT_EQ(adapters[0].struct_value().fields().at("name").string_value(), "emulator");
   EXPECT_FALSE(adapters[0].struct_value().fields().at("version").string_value().empty());
   const auto& checks = f.at("checks").list_value().values();
-  ASSERT_EQ(checks.size(), 22);
-  EXPECT_EQ(number(f.at("passed")), 22.0);
+  ASSERT_EQ(checks.size(), 26);
+  EXPECT_EQ(number(f.at("passed")), 26.0);
   for (const auto& c : checks) {
     const auto& check = c.struct_value().fields();
     EXPECT_EQ(check.at("verdict").string_value(), "pass") << check.at("id").string_value();
@@ -46,9 +46,9 @@ TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
   EXPECT_NE(o.err.find("PASS emulator/RobotMotion.PassesThroughEveryLocation/rx90"), std::string::npos)
       << o.err;
   EXPECT_NE(o.err.find("max_location_miss_um"), std::string::npos);
-  EXPECT_NE(o.err.find("22 checks: 22 passed, 0 failed, 0 skipped: PASS"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("26 checks: 26 passed, 0 failed, 0 skipped: PASS"), std::string::npos) << o.err;
   const std::string xml = readFile(junit);
-  EXPECT_NE(xml.find("tests=\"22\" failures=\"0\""), std::string::npos) << xml.substr(0, 300);
+  EXPECT_NE(xml.find("tests=\"26\" failures=\"0\""), std::string::npos) << xml.substr(0, 300);
   EXPECT_NE(xml.find("<property name=\"threshold_max_joint_velocity_jump_rad_s\""), std::string::npos);
   std::remove(junit.c_str());
 }
@@ -61,7 +61,7 @@ TEST(Conformance, TheCertificateGoesToTheJsonFileInstead) {
   EXPECT_TRUE(o.out.empty());
   const auto json = parseJson(readFile(path));
   EXPECT_EQ(json.fields().at("profiles").list_value().values(0).string_value(), "Robot.Motion");
-  EXPECT_EQ(json.fields().at("checks").list_value().values_size(), 22);
+  EXPECT_EQ(json.fields().at("checks").list_value().values_size(), 26);
   std::remove(path.c_str());
 }
 
@@ -109,7 +109,7 @@ TEST(Conformance, ListsTheRobotsSensorsProfilesAndChecks) {
   const auto& profile = json.fields().at("profiles").list_value().values(0).struct_value().fields();
   EXPECT_EQ(profile.at("name").string_value(), "Robot.Motion");
   EXPECT_FALSE(profile.at("needs_sensor").bool_value());
-  EXPECT_EQ(profile.at("checks").list_value().values_size(), 11);
+  EXPECT_EQ(profile.at("checks").list_value().values_size(), 13);
   const auto& cell = json.fields().at("profiles").list_value().values(1).struct_value().fields();
   EXPECT_EQ(cell.at("name").string_value(), "Cell.Sync");
   EXPECT_TRUE(cell.at("needs_sensor").bool_value());

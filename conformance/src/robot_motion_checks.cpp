@@ -15,6 +15,7 @@
 #include "rlw/conformance/cartesian_figures.hpp"
 #include "rlw/conformance/joint_stream_figures.hpp"
 #include "rlw/conformance/location_passes.hpp"
+#include "rlw/conformance/programmed_path_figures.hpp"
 #include "rlw/conformance/rest_figures.hpp"
 #include "rlw/conformance/stop_figures.hpp"
 #include "rlw/conformance/test_trajectory.hpp"
@@ -141,6 +142,21 @@ CheckOutcome forEachBasicMotion(
   return outcome;
 }
 
+// The thesis' line and corner experiments, each given whole and followed to its end.
+CheckOutcome forEachThesisExperiment(
+    const RobotUnderTest& robot, const std::function<void(CheckOutcome&, const MotionRecord&, const TestTrajectory&)>& measure) {
+  CheckOutcome outcome;
+  std::optional<MotionSession> session = openSession(robot, outcome);
+  if (!session) return outcome;
+  const RobotSpec& spec = session->info().spec;
+  for (const TestTrajectory& t : {lineTrajectory(spec), cornerTrajectory(spec)}) {
+    if (!begin(*session, t, t.points.size(), outcome)) return outcome;
+    if (!rest(*session, t.name, outcome)) return outcome;
+    measure(outcome, session->record(), t);
+  }
+  return outcome;
+}
+
 // Lets ticks pass until `until` is true (then true) or the robot rests (then false).
 bool tickUntil(MotionSession& session, const std::function<bool(const RobotStatus&)>& until,
                CheckOutcome& outcome) {
@@ -208,6 +224,27 @@ CheckOutcome checkCartesianSpeedWithinDescriptors(const RobotUnderTest& robot) {
 CheckOutcome checkCartesianAccelerationWithinDescriptors(const RobotUnderTest& robot) {
   return forEachBasicMotion(robot, [](CheckOutcome& o, const MotionRecord& r, const RobotStatus&) {
     addCartesian(o, cartesianFigures(r, locationPasses(r)), false);
+  });
+}
+
+CheckOutcome checkProgrammedSpeedHeld(const RobotUnderTest& robot) {
+  return forEachThesisExperiment(robot, [](CheckOutcome& o, const MotionRecord& r, const TestTrajectory&) {
+    const ProgrammedSpeedFigures f = programmedSpeedFigures(r, locationPasses(r));
+    o.add(f.shortfall);
+    o.add(f.excess);
+  });
+}
+
+CheckOutcome checkPathFollowsProgrammedGeometry(const RobotUnderTest& robot) {
+  return forEachThesisExperiment(robot, [](CheckOutcome& o, const MotionRecord& r, const TestTrajectory& t) {
+    const bool line = t.geometry.size() == 1;
+    const GeometryFigures f =
+        geometryFigures(r, t.geometry, line ? kLineGeometryDeviationUm : kCornerGeometryDeviationUm);
+    o.add(f.deviation);
+    if (!line) {
+      o.add(f.leg_orientation);
+      o.add(f.arc_rotation_rate);
+    }
   });
 }
 

@@ -51,6 +51,10 @@ TEST_P(RobotMotion, CartesianAccelerationWithinDescriptors) {
   reportOutcome(checkCartesianAccelerationWithinDescriptors(robot()));
 }
 
+TEST_P(RobotMotion, ProgrammedSpeedHeld) { reportOutcome(checkProgrammedSpeedHeld(robot())); }
+
+TEST_P(RobotMotion, PathFollowsProgrammedGeometry) { reportOutcome(checkPathFollowsProgrammedGeometry(robot())); }
+
 TEST_P(RobotMotion, PassesThroughEveryLocation) { reportOutcome(checkPassesThroughEveryLocation(robot())); }
 
 TEST_P(RobotMotion, EndsAtRestOnLastLocation) { reportOutcome(checkEndsAtRestOnLastLocation(robot())); }

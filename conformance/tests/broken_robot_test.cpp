@@ -23,6 +23,8 @@ enum class Fault {
   kVelocityJump,    ///< the reported desired velocity of joint 5 jumps by 0.3 rad/s every 0.8 s while moving
   kIgnoresAppends,  ///< appendTrajectory says yes and does nothing
   kIgnoresStop,     ///< stop says yes and does nothing
+  kSlow,            ///< plans every segment 2 % below its programmed speeds
+  kOffsetPath,      ///< follows every location 50 µm off along the frame's y
 };
 
 class BrokenRobot final : public IRobot {
@@ -46,10 +48,12 @@ class BrokenRobot final : public IRobot {
     return inner_.moveL(T_F_T, tool, frame, motion);
   }
   Status startTrajectory(const Tool& tool, const Frame& frame, std::span<const PathPoint> points) override {
-    return inner_.startTrajectory(tool, frame, points);
+    const std::vector<PathPoint> altered = alter(points);
+    return inner_.startTrajectory(tool, frame, altered);
   }
   Status appendTrajectory(std::span<const PathPoint> points) override {
-    return fault_ == Fault::kIgnoresAppends ? Status{} : inner_.appendTrajectory(points);
+    const std::vector<PathPoint> altered = alter(points);
+    return fault_ == Fault::kIgnoresAppends ? Status{} : inner_.appendTrajectory(altered);
   }
   Status stop() override { return fault_ == Fault::kIgnoresStop ? Status{} : inner_.stop(); }
   Result<std::size_t> drainJointSamples(std::span<JointSample> out) override {
@@ -70,6 +74,19 @@ class BrokenRobot final : public IRobot {
   }
 
  private:
+  std::vector<PathPoint> alter(std::span<const PathPoint> points) const {
+    std::vector<PathPoint> out(points.begin(), points.end());
+    for (PathPoint& p : out) {
+      if (fault_ == Fault::kSlow) {
+        p.motion.linear_velocity_mm_s *= 0.98;
+        p.motion.angular_velocity_rad_s *= 0.98;
+      } else if (fault_ == Fault::kOffsetPath) {
+        p.T_F_T = Pose::translation(0.0, 0.05, 0.0) * p.T_F_T;
+      }
+    }
+    return out;
+  }
+
   IRobot& inner_;
   Fault fault_;
 };
@@ -126,6 +143,25 @@ TEST(BrokenRobot, IgnoredAppendsFailAppendingDuringMotion) {
   EXPECT_GT(miss->value, 1000.0);  // millimetres away
 }
 
+TEST(BrokenRobot, RunningTwoPercentSlowFailsProgrammedSpeedHeld) {
+  const CheckOutcome outcome = checkProgrammedSpeedHeld(brokenEmulator(Fault::kSlow));
+  expectBeyondThreshold(outcome, "programmed_speed_shortfall_pct");
+  const Figure* shortfall = outcome.find("programmed_speed_shortfall_pct");
+  ASSERT_NE(shortfall, nullptr);
+  EXPECT_GT(shortfall->value, 1.99);  // 2 % slow, a little more where a transition was steady
+  EXPECT_LT(shortfall->value, 2.2);
+  // And the geometry is still followed.
+  EXPECT_TRUE(checkPathFollowsProgrammedGeometry(brokenEmulator(Fault::kSlow)).passed());
+}
+
+TEST(BrokenRobot, A50MicrometreOffsetFailsPathFollowsProgrammedGeometry) {
+  const CheckOutcome outcome = checkPathFollowsProgrammedGeometry(brokenEmulator(Fault::kOffsetPath));
+  expectBeyondThreshold(outcome, "max_geometry_deviation_um");
+  const Figure* deviation = outcome.find("max_geometry_deviation_um");
+  ASSERT_NE(deviation, nullptr);
+  EXPECT_NEAR(deviation->value, 50.0, 0.1);
+}
+
 TEST(BrokenRobot, AnIgnoredStopFailsStopDeceleration) {
   const CheckOutcome outcome = checkStopDecelerates(brokenEmulator(Fault::kIgnoresStop));
   expectBeyondThreshold(outcome, "stop_time_s");
@@ -170,7 +206,7 @@ TEST(Runner, AFailingCheckFailsTheRunAndSaysWhy) {
   EXPECT_FALSE(report->passed());
   // A robot that accepts every append and does nothing with it fails each check that appends:
   // during motion and while streaming (the locations are missed), and after a stop and without
-  // power (an append that should have been refused was accepted). The other seven pass.
+  // power (an append that should have been refused was accepted). The other nine pass.
   std::vector<std::string> failed;
   for (const CheckReport& c : report->checks) {
     if (c.verdict != Verdict::kFail) continue;
@@ -182,7 +218,7 @@ TEST(Runner, AFailingCheckFailsTheRunAndSaysWhy) {
                                               "faulty/RobotMotion.HostGoesSilent/rx90",
                                               "faulty/RobotMotion.MotionWithPowerOffRefused/rx90",
                                               "faulty/RobotMotion.StopDecelerates/rx90"}));
-  EXPECT_EQ(report->count(Verdict::kPass), 7U);
+  EXPECT_EQ(report->count(Verdict::kPass), 9U);
   for (const CheckReport& c : report->checks) {
     if (c.id != "faulty/RobotMotion.AppendingDuringMotion/rx90") continue;
     ASSERT_FALSE(c.messages.empty());

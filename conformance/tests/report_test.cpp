@@ -102,7 +102,7 @@ TEST(Runner, KnowsTheRegisteredAdaptersAndChecks) {
   // The emulator of the registration file, and the faulty one of broken_robot_test.cpp.
   EXPECT_EQ(registeredAdapters(), (std::vector<std::string>{"emulator", "faulty"}));
   const std::vector<std::string> checks = registeredChecks(profiles().front());
-  EXPECT_EQ(checks.size(), 11U);
+  EXPECT_EQ(checks.size(), 13U);
   EXPECT_EQ(checks.front(), "JointPositionsMatchVelocities");
 }
 

@@ -21,6 +21,17 @@ CheckOutcome checkJointVelocityContinuous(const RobotUnderTest& robot);
 CheckOutcome checkCartesianSpeedWithinDescriptors(const RobotUnderTest& robot);
 /// Line, corner and random trajectories: linear and rotational acceleration and deceleration.
 CheckOutcome checkCartesianAccelerationWithinDescriptors(const RobotUnderTest& robot);
+/// The desired path of the line within this of its line, …
+inline constexpr double kLineGeometryDeviationUm = 1.0;
+/// … and of the corner within this of its two legs and its arc.
+inline constexpr double kCornerGeometryDeviationUm = 20.0;
+
+/// The thesis' line and corner: at constant velocity the ruling speed (linear, or angular in the
+/// corner's arc) within 0.1 % below the segment's bound, and never more than 0.5 % above it.
+CheckOutcome checkProgrammedSpeedHeld(const RobotUnderTest& robot);
+/// The thesis' line and corner against the geometry their locations program: the deviation of the
+/// desired path, the orientation on the corner's legs, the rotation per millimetre in its arc.
+CheckOutcome checkPathFollowsProgrammedGeometry(const RobotUnderTest& robot);
 /// Line, corner and random trajectories: the closest approach to every location.
 CheckOutcome checkPassesThroughEveryLocation(const RobotUnderTest& robot);
 /// Line, corner and random trajectories: at rest on the last location, StopReason kCompleted.
