@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages that building and testing RLW needs, when they are missing.
+# Installs the Debian packages that building and testing RLW needs, when they are missing
+# (ccache and mold only speed the build up: CMake uses them when they are there).
 # Idempotent, and silent when everything is already there. Needs root (or sudo) only when
 # something must be installed.
 set -euo pipefail
@@ -9,6 +10,7 @@ packages=(
   libeigen3-dev libasio-dev libfmt-dev
   libprotobuf-dev protobuf-compiler
   libgtest-dev libgmock-dev libbenchmark-dev
+  ccache mold
 )
 
 missing=()
