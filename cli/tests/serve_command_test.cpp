@@ -158,7 +158,10 @@ TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProces
   ASSERT_EQ(local.code, 0) << local.err;
   const std::map<std::string, google::protobuf::Struct> in_process = checksById(parseJson(local.out));
   const std::map<std::string, google::protobuf::Struct> over_the_wire = checksById(remote_certificate);
-  ASSERT_EQ(over_the_wire.size(), 16U);  // 11 Robot.Motion and 5 Cell.Sync checks
+  std::size_t rx90_checks = 0;  // every check of Robot.Motion and Cell.Sync, once for the RX90
+  for (const auto& [id, check] : in_process) rx90_checks += id.ends_with("/rx90") || id.ends_with("/rx90_with_emulator");
+  ASSERT_GE(rx90_checks, 16U);
+  ASSERT_EQ(over_the_wire.size(), rx90_checks);
   std::size_t figures = 0;
   for (const auto& [id, check] : over_the_wire) {
     const auto local_check = in_process.find(inProcessId(id));
