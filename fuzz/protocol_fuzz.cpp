@@ -14,13 +14,15 @@
 #include <span>
 #include <string>
 
+#include <google/protobuf/stubs/logging.h>
+
 #include "rlw/emulator/emulated_cell.hpp"
 #include "server_core.hpp"
 
 namespace {
 
 constexpr rlw::remote::detail::WallNs kSecond = 1'000'000'000;
-constexpr int kMaxSlicesPerInput = 50;  // 5 s of simulated time at the default slice
+constexpr int kMaxSlicesPerInput = 25;  // 2.5 s of simulated time at the default slice
 
 struct Harness {
   std::unique_ptr<rlw::EmulatedCell> cell;
@@ -30,7 +32,15 @@ struct Harness {
 
 Harness makeHarness(bool token) {
   Harness h;
-  h.cell = std::move(*rlw::EmulatedCell::create(rlw::EmulatedCellConfig::defaults()));
+  // Small rings: the cell is made afresh for every input.
+  rlw::EmulatedCellConfig cell_config = rlw::EmulatedCellConfig::defaults();
+  cell_config.sample_capacity = 64;
+  cell_config.trigger_capacity = 200;
+  cell_config.weld_record_capacity = 200;
+  cell_config.sensor.result_capacity = 200;
+  cell_config.sensor.truth_capacity = 200;
+  cell_config.motion.trajectory_capacity = 32;
+  h.cell = std::move(*rlw::EmulatedCell::create(cell_config));
   h.parts = std::make_unique<rlw::remote::InterfaceCell>(
       "emulator", rlw::remote::InterfaceCell::Parts{&h.cell->robot(), &h.cell->laser(), h.cell.get(), nullptr,
                                                     &h.cell->sensor()});
@@ -38,9 +48,9 @@ Harness makeHarness(bool token) {
   config.time_mode = rlw::remote::TimeMode::kLockstep;
   config.heartbeat_timeout_ns = 3 * kSecond;
   config.read_timeout_ns = 2 * kSecond;
-  config.joint_sample_history = 500;
-  config.trigger_history = 500;
-  config.result_history = 500;
+  config.joint_sample_history = 64;
+  config.trigger_history = 64;
+  config.result_history = 64;
   if (token) config.token = "fuzz-token-0123456789";
   h.core = std::make_unique<rlw::remote::detail::ServerCore>(*h.parts, config);
   h.core->addListener(rlw::remote::Services::robotPort(), "robot port");
@@ -63,6 +73,12 @@ void serviceConnection(rlw::remote::detail::ServerCore& core, rlw::remote::detai
 }
 
 }  // namespace
+
+// protobuf logs every string that is not UTF-8 it refuses to parse; the server refuses the frame.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  google::protobuf::SetLogHandler(nullptr);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

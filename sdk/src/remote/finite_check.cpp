@@ -44,8 +44,8 @@ bool find(const Message& message, std::string& path, double& value) {
                                      : reflection.GetDouble(message, field);
         found = nonFinite(value);
       } else if (type == FieldDescriptor::CPPTYPE_FLOAT) {
-        value = field->is_repeated() ? reflection.GetRepeatedFloat(message, field, i)
-                                     : reflection.GetFloat(message, field);
+        value = static_cast<double>(field->is_repeated() ? reflection.GetRepeatedFloat(message, field, i)
+                                                         : reflection.GetFloat(message, field));
         found = nonFinite(value);
       } else {
         const Message& sub = field->is_repeated() ? reflection.GetRepeatedMessage(message, field, i)
