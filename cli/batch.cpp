@@ -5,6 +5,9 @@
 #include <ostream>
 
 #include "json_writer.hpp"
+#include "rlw/core/input_limits.hpp"
+#include "rlw/core/printable_text.hpp"
+#include "rlw/io/text_io.hpp"
 
 namespace rlw::cli {
 
@@ -12,7 +15,7 @@ std::string errorJson(const Error& error) {
   JsonWriter w;
   w.beginObject().key("error").beginObject();
   w.key("kind").value(toString(error.kind()));
-  w.key("message").value(error.message());
+  w.key("message").value(printableText(error.message()));
   w.endObject().endObject();
   return w.str();
 }
@@ -21,18 +24,27 @@ int runBatch(Io& io, std::string_view words, const std::function<Result<std::str
   int code = kExitOk;
   std::string line;
   std::size_t number = 0;
-  while (std::getline(io.in, line)) {
+  for (;;) {
+    const Result<bool> read = readBoundedLine(io.in, line, kMaxInputLineBytes);
+    if (read.ok() && !*read) break;
     ++number;
+    if (!read.ok()) {
+      // Too long or unreadable: its place in the output, then the end of the batch.
+      printLine(io, errorJson(read.error()));
+      io.err << "rlw " << words << ": line " << number << ": " << printableText(read.error().describe())
+             << "; the batch stops here\n";
+      return kExitFailed;
+    }
     std::string_view text = line;
     while (!text.empty() && (text.back() == '\r' || text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
     while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
     if (text.empty() || text.front() == '#') continue;
     const Result<std::string> json = one(text);
     if (json.ok()) {
-      io.out << *json << '\n';
+      if (!printLine(io, *json)) return kExitFailed;
     } else {
-      io.out << errorJson(json.error()) << '\n';
-      io.err << "rlw " << words << ": line " << number << ": " << json.error().describe() << '\n';
+      if (!printLine(io, errorJson(json.error()))) return kExitFailed;
+      io.err << "rlw " << words << ": line " << number << ": " << printableText(json.error().describe()) << '\n';
       code = kExitFailed;
     }
   }
@@ -41,7 +53,7 @@ int runBatch(Io& io, std::string_view words, const std::function<Result<std::str
 
 int runSingle(Io& io, std::string_view words, const Result<std::string>& json) {
   if (!json.ok()) return reportError(io, words, json.error());
-  io.out << *json << '\n';
+  printLine(io, *json);
   return kExitOk;
 }
 

@@ -1,8 +1,13 @@
-// command.hpp — the shape of an `rlw` subcommand and the helpers they share: the input/output
-// streams, one-line errors, and the exit codes.
+// command.hpp — the shape of an `rlw` command and the rules every command shares: the input and
+// output streams, one-line errors, checked output, and the exit codes (docs/cli.md, "Writing a
+// command").
 //
-// Exit codes: 0 success; 1 the command ran but failed (an unreachable pose, a file that cannot be
-// read, ...); 2 the command line itself is wrong.
+// Exit codes: 0 success; 1 the command ran and failed (an unreachable pose, a file that cannot be
+// read or is not valid, a write that failed, an estimate not sure enough); 2 the command line is
+// wrong (an unknown option, a value outside its range, options that conflict, an empty value, the
+// same file for two outputs). Arguments::parse finds every exit-2 error before the command runs;
+// once it runs, every error is exit 1 unless the command itself finds the command line wrong
+// (reportUsageError).
 #pragma once
 
 #include <iosfwd>
@@ -31,20 +36,35 @@ struct Command {
   std::string_view description;  ///< a paragraph for `rlw <command> --help`
   std::span<const OptionSpec> options;
   int (*run)(const Arguments& args, Io& io);
+  std::span<const OptionRule> rules = {};  ///< how its options relate (exactly one of, ...)
 };
 
-/// Writes "rlw <words>: <kind>: <message>" as one line to io.err and returns the exit code that
-/// fits the error (kExitUsage for kInvalidArgument, kNotFound and kParse of the command line,
-/// kExitFailed otherwise).
-int reportError(Io& io, std::string_view words, const Error& error, bool usage_error = false);
+/// Writes "rlw <words>: <kind>: <message>" as one line to io.err — control characters and invalid
+/// UTF-8 of the message escaped (rlw/core/printable_text.hpp) — and returns kExitFailed: the
+/// command ran and failed.
+int reportError(Io& io, std::string_view words, const Error& error);
 
-/// Runs the `rlw` tool on argv (argv[0] is the program name) and returns its exit code.
+/// The same line, for a command line the command itself finds wrong (a value that conflicts with
+/// another's, found only when they are combined); returns kExitUsage.
+int reportUsageError(Io& io, std::string_view words, const Error& error);
+
+/// Prints one line of output (JSON) and a newline on io.out. false when io.out has failed (a full
+/// disk, a closed pipe): the command should stop; run() reports the failure and exits 1.
+bool printLine(Io& io, std::string_view line);
+
+/// Writes `content` to the file the output option `option` (a kOutputFile) names, whole or not at
+/// all (rlw::writeTextFile: a temporary file beside it, renamed when complete). kIo naming the
+/// option, the file and the reason.
+Status writeOutputFile(const Arguments& args, std::string_view option, std::string_view content);
+
+/// Runs the `rlw` tool on argv (argv[0] is the program name) and returns its exit code. After the
+/// command, standard output is flushed and checked: a failed write exits 1, naming it.
 int run(int argc, const char* const* argv, Io& io);
 
-/// All subcommands, in the order `rlw --help` lists them.
+/// All commands, in the order `rlw --help` lists them.
 std::span<const Command* const> commands();
 
-// The subcommands, one per file.
+// The commands, one per file.
 extern const Command kKinFkCommand;
 extern const Command kKinIkCommand;
 extern const Command kSeamPointsCommand;

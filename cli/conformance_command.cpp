@@ -4,7 +4,6 @@
 // readable summary to standard error, JUnit XML to --junit FILE; the exit code is 1 when a check
 // fails.
 #include <algorithm>
-#include <fstream>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -22,34 +21,36 @@ namespace conformance_command {
 
 constexpr std::string_view kWords = "conformance";
 
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? std::string("none") : out;
+}
+
+Status checkRobot(std::string_view name) {
+  const std::vector<std::string> known = conformance::registeredAdapters();
+  if (std::find(known.begin(), known.end(), name) != known.end()) return {};
+  return Error::format(ErrorKind::kNotFound, "unknown robot adapter '{}'; this build certifies: {}", name,
+                       joined(known));
+}
+
+Status checkSensor(std::string_view name) {
+  const std::vector<std::string> known = conformance::registeredSensors();
+  if (std::find(known.begin(), known.end(), name) != known.end()) return {};
+  return Error::format(ErrorKind::kNotFound, "unknown sensor adapter '{}'; this build certifies: {}", name,
+                       joined(known));
+}
+
 constexpr OptionSpec kOptions[] = {
-    {"robot", true, "the robot adapters to certify, comma-separated (--list names them)"},
-    {"sensor", true, "the sensor adapters on them, comma-separated, for the cell profiles (Cell.Sync)"},
-    {"profile", true, "the profiles to run, comma-separated (default: all; --list names them)"},
-    {"junit", true, "also write JUnit XML to this file"},
-    {"json", true, "write the JSON certificate to this file instead of standard output"},
-    {"list", false, "print the adapters, profiles and checks as JSON and run nothing"},
+    OptionSpec::names("robot", "the robot adapters to certify, comma-separated (--list names them)", 8, checkRobot),
+    OptionSpec::names("sensor", "the sensor adapters on them, comma-separated, for the cell profiles (Cell.Sync)", 8,
+                      checkSensor),
+    OptionSpec::names("profile", "the profiles to run, comma-separated (default: all; --list names them)", 8,
+                      checkWith<conformance::findProfile>),
+    OptionSpec::outputFile("junit", "also write JUnit XML to this file"),
+    OptionSpec::outputFile("json", "write the JSON certificate to this file instead of standard output"),
+    OptionSpec::flag("list", "print the adapters, profiles and checks as JSON and run nothing").withNothingElse(),
 };
-
-// "a,b" → {"a", "b"}; empty items are dropped.
-std::vector<std::string> names(const std::string& text) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    if (comma > start) out.push_back(text.substr(start, comma - start));
-    start = comma + 1;
-  }
-  return out;
-}
-
-Status writeFile(const std::string& path, const std::string& content) {
-  std::ofstream out(path, std::ios::binary);
-  out << content;
-  out.close();
-  if (!out) return Error::format(ErrorKind::kIo, "cannot write '{}'", path);
-  return {};
-}
 
 int list(Io& io) {
   JsonWriter w;
@@ -72,35 +73,52 @@ int list(Io& io) {
     w.endArray().endObject();
   }
   w.endArray().endObject();
-  io.out << w.str() << '\n';
+  printLine(io, w.str());
   return kExitOk;
 }
 
 int run(const Arguments& args, Io& io) {
   if (args.has("list")) return list(io);
   conformance::RunOptions options;
-  options.adapters = names(args.value("robot").value_or(""));
-  options.profiles = names(args.value("profile").value_or(""));
-  options.sensors = names(args.value("sensor").value_or(""));
+  options.adapters = args.names("robot");
+  options.profiles = args.names("profile");
+  options.sensors = args.names("sensor");
+  if (!options.sensors.empty() && !options.profiles.empty()) {
+    // A sensor that no chosen profile uses would be dropped without a word: the options conflict.
+    bool used = false;
+    for (const std::string& name : options.profiles) {
+      const Result<conformance::Profile> p = conformance::findProfile(name);
+      used = used || (p.ok() && p->needs_sensor);
+    }
+    if (!used) {
+      return reportUsageError(io, kWords,
+                              Error::format(ErrorKind::kInvalidArgument,
+                                            "--sensor {} is given but no profile of --profile {} uses a sensor; drop "
+                                            "--sensor or add a cell profile (Cell.Sync)",
+                                            joined(options.sensors), joined(options.profiles)));
+    }
+  }
   const Result<conformance::ConformanceReport> report = conformance::runConformance(options);
   if (!report.ok()) {
+    // Names and combinations are checked before anything runs: those are the command line's.
     const ErrorKind kind = report.error().kind();
-    return reportError(io, kWords, report.error(),
-                       kind == ErrorKind::kNotFound || kind == ErrorKind::kInvalidArgument);
+    return kind == ErrorKind::kNotFound || kind == ErrorKind::kInvalidArgument
+               ? reportUsageError(io, kWords, report.error())
+               : reportError(io, kWords, report.error());
   }
   io.err << conformance::reportSummary(*report);
   const std::string certificate = conformance::certificateJson(*report);
-  if (const auto path = args.value("json")) {
-    if (const Status written = writeFile(*path, certificate + '\n'); !written.ok()) {
+  if (args.has("junit")) {
+    if (const Status written = writeOutputFile(args, "junit", conformance::junitXml(*report)); !written) {
       return reportError(io, kWords, written.error());
     }
-  } else {
-    io.out << certificate << '\n';
   }
-  if (const auto path = args.value("junit")) {
-    if (const Status written = writeFile(*path, conformance::junitXml(*report)); !written.ok()) {
+  if (args.has("json")) {
+    if (const Status written = writeOutputFile(args, "json", certificate + '\n'); !written) {
       return reportError(io, kWords, written.error());
     }
+  } else if (!printLine(io, certificate)) {
+    return kExitFailed;  // run() names standard output
   }
   return report->passed() ? kExitOk : kExitFailed;
 }
@@ -109,7 +127,7 @@ int run(const Arguments& args, Io& io) {
 
 const Command kConformanceCommand = {
     "conformance",
-    "certify robot (and sensor) adapters: conformance_command::run the conformance profiles, write the certificate",
+    "certify robot (and sensor) adapters: run the conformance profiles, write the certificate",
     "rlw conformance --robot NAME[,NAME...] [--sensor NAME[,NAME...]] [--profile NAME[,NAME...]]\n"
     "                [--junit FILE] [--json FILE] | --list",
     "Runs the conformance profiles against the adapters this build certifies, each check on a fresh\n"
@@ -120,7 +138,10 @@ const Command kConformanceCommand = {
     "its verdict and its figures against their thresholds) on standard output, or writes it to\n"
     "--json FILE; prints a readable summary, one line per check and per figure, on standard error;\n"
     "writes JUnit XML to --junit FILE. Exit code 0 when every check passed or was skipped, 1 when\n"
-    "one failed, 2 for an unknown robot, sensor or profile, or a cell profile without --sensor.\n"
+    "one failed or a file could not be written, 2 for an unknown robot, sensor or profile, a cell\n"
+    "profile without --sensor, or a --sensor no chosen profile uses. Files are written whole or not at\n"
+    "all (a temporary file beside them, renamed when complete). Robot.Motion takes about 1 s, Cell.Sync\n"
+    "about 1.5 s (release build).\n"
     "--list prints {\"robots\":[...],\"sensors\":[...],\"profiles\":[{\"name\",\"description\",\n"
     "\"needs_sensor\",\"checks\"}]}. Checks, figures and thresholds: docs/conformance.md.",
     conformance_command::kOptions,

@@ -14,16 +14,23 @@
 #include "rlw/kinematics/igm.hpp"
 #include "rlw/sensor/laser_line_sensor_model.hpp"
 #include "rlw/seam/standard_seam.hpp"
+#include "seam_source.hpp"
 
 namespace rlw::cli {
 namespace demo_command {
 
 constexpr OptionSpec kOptions[] = {
-    {"seam", true, "standard seam to follow (default corner)"},
-    {"actual-model", true, "nominal, encoder-offsets (default), arm-lengths or link-angles"},
-    {"seed", true, "seed of the actual model and of the sensor noise (default 1)"},
-    {"step-mm", true, "distance between measurements along the seam (default 1)"},
-    {"trace", false, "also print every measurement, one JSON object per line, before the summary"},
+    kSeamNameOption.byDefault("corner"),
+    OptionSpec::text("actual-model", "the robot's errors: nominal, encoder-offsets, arm-lengths or link-angles",
+                     checkWith<actualModelKindFromName>)
+        .byDefault("encoder-offsets"),
+    OptionSpec::seed("seed of the actual model and of the sensor noise"),
+    OptionSpec::number("step-mm", "distance between measurements along the seam")
+        .within(Range::closed(0.01, 10.0), "mm",
+                "finer than the sensor's 12.5 µm resolution measures nothing new; coarser leaves the corner's "
+                "31 mm arc fewer than 4 measurements")
+        .byDefault("1"),
+    OptionSpec::flag("trace", "also print every measurement, one JSON object per line, before the summary"),
 };
 
 struct Stat {
@@ -31,7 +38,7 @@ struct Stat {
   double max = -std::numeric_limits<double>::infinity();
   double sum = 0;
   double sum2 = 0;
-  int n = 0;
+  std::uint64_t n = 0;
   void add(double v) {
     min = std::min(min, v);
     max = std::max(max, v);
@@ -43,23 +50,20 @@ struct Stat {
     w.beginObject();
     w.key("min").value(n > 0 ? min : std::nan(""));
     w.key("max").value(n > 0 ? max : std::nan(""));
-    w.key("mean").value(n > 0 ? sum / n : std::nan(""));
-    w.key("rms").value(n > 0 ? std::sqrt(sum2 / n) : std::nan(""));
+    w.key("mean").value(n > 0 ? sum / static_cast<double>(n) : std::nan(""));
+    w.key("rms").value(n > 0 ? std::sqrt(sum2 / static_cast<double>(n)) : std::nan(""));
     w.endObject();
   }
 };
 
 int run(const Arguments& args, Io& io) {
   constexpr std::string_view kWords = "demo";
-  const Result<StandardSeam> seam_kind = standardSeamFromName(args.value("seam").value_or("corner"));
-  if (!seam_kind.ok()) return reportError(io, kWords, seam_kind.error(), true);
-  const Result<ActualModelKind> model_kind = actualModelKindFromName(args.value("actual-model").value_or("encoder-offsets"));
-  if (!model_kind.ok()) return reportError(io, kWords, model_kind.error(), true);
-  const Result<std::uint64_t> seed = args.unsignedInteger("seed", 1);
-  if (!seed.ok()) return reportError(io, kWords, seed.error(), true);
-  const Result<double> step = args.number("step-mm", 1.0);
-  if (!step.ok()) return reportError(io, kWords, step.error(), true);
-  if (!(*step > 0.0)) return reportError(io, kWords, Error(ErrorKind::kInvalidArgument, "--step-mm must be positive"));
+  const Result<StandardSeam> seam_kind = standardSeamFromName(*args.value("seam"));
+  if (!seam_kind.ok()) return reportError(io, kWords, seam_kind.error());
+  const Result<ActualModelKind> model_kind = actualModelKindFromName(*args.value("actual-model"));
+  if (!model_kind.ok()) return reportError(io, kWords, model_kind.error());
+  const std::uint64_t seed = args.integer("seed");
+  const double step = args.number("step-mm");
 
   Result<SeamModel> seam_model = makeStandardSeam(*seam_kind, StandardSeamParameters{});
   if (!seam_model.ok()) return reportError(io, kWords, seam_model.error());
@@ -68,20 +72,23 @@ int run(const Arguments& args, Io& io) {
   if (!sensor.ok()) return reportError(io, kWords, sensor.error());
 
   const RobotSpec robot = RobotSpec::rx90();
-  const ActualRobotModel actual = ActualRobotModel::generate(robot.geometry, *model_kind, *seed);
+  const ActualRobotModel actual = ActualRobotModel::generate(robot.geometry, *model_kind, seed);
   const Pose T_N_S = referenceSensorTool();
   const Pose T_S_N = T_N_S.inverse();
-  Random noise(*seed);
+  Random noise(seed);
 
   Stat sy;
   Stat sz;
   Stat srx;
-  int samples = 0;
-  int onsheet = 0;
+  std::uint64_t samples = 0;
+  std::uint64_t onsheet = 0;
   JointVector q_previous = JointVector::Zero();
   Configuration configuration;
   bool first = true;
-  for (double s = 0.0; s <= seam->length() + 1e-9; s += *step) {
+  // Counted steps (not a sum of steps) bound the loop whatever the step: length / 0.01 mm.
+  const auto steps = static_cast<std::uint64_t>(std::floor((seam->length() + 1e-9) / step));
+  for (std::uint64_t k = 0; k <= steps; ++k) {
+    const double s = static_cast<double>(k) * step;
     // The nominal sensor pose: aligned with the seam frame G (x along the seam, z the normal).
     const Pose T_B_S = seam->frame(seam->locationAtArcLength(s));
     const Pose T_B_N = T_B_S * T_S_N;
@@ -118,8 +125,15 @@ int run(const Arguments& args, Io& io) {
       const JointVector deg = jointsToDegrees(*q);
       w.key("joints_deg").numbers(std::span<const double>(deg.data(), 6));
       w.endObject();
-      io.out << w.str() << '\n';
+      if (!printLine(io, w.str())) return kExitFailed;
     }
+  }
+  if (onsheet == 0) {
+    return reportError(io, kWords,
+                       Error::format(ErrorKind::kInconclusive,
+                                     "none of the {} measurements along the {} seam was on sheet: no statistics to "
+                                     "give",
+                                     samples, toString(*seam_kind)));
   }
 
   JsonWriter w;
@@ -128,7 +142,7 @@ int run(const Arguments& args, Io& io) {
   w.key("seam").value(toString(*seam_kind));
   w.key("seam_length_mm").value(seam->length());
   w.key("actual_model").value(toString(*model_kind));
-  w.key("seed").value(*seed);
+  w.key("seed").value(seed);
   w.key("configuration").value(toString(configuration));
   w.key("samples").value(samples);
   w.key("onsheet").value(onsheet);
@@ -139,7 +153,7 @@ int run(const Arguments& args, Io& io) {
   w.key("srx_deg");
   srx.write(w);
   w.endObject();
-  io.out << w.str() << '\n';
+  printLine(io, w.str());
   return kExitOk;
 }
 

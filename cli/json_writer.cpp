@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "rlw/core/printable_text.hpp"
+
 namespace rlw::cli {
 
 void JsonWriter::separate() {
@@ -87,20 +89,17 @@ JsonWriter& JsonWriter::value(std::string_view v) {
 }
 
 void JsonWriter::appendString(std::string_view v) {
+  // Printable UTF-8 only: control characters and bytes that are not UTF-8 become visible escapes
+  // (\n, \x01, \xff as text), so the output is valid JSON of one line whatever the input held.
+  const std::string printable = isPrintableText(v) ? std::string(v) : printableText(v);
   out_ += '"';
-  for (const char c : v) {
-    switch (c) {
-      case '"': out_ += "\\\""; break;
-      case '\\': out_ += "\\\\"; break;
-      case '\n': out_ += "\\n"; break;
-      case '\r': out_ += "\\r"; break;
-      case '\t': out_ += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          fmt::format_to(std::back_inserter(out_), "\\u{:04x}", static_cast<unsigned>(c));
-        } else {
-          out_ += c;
-        }
+  for (const char c : printable) {
+    if (c == '"') {
+      out_ += "\\\"";
+    } else if (c == '\\') {
+      out_ += "\\\\";
+    } else {
+      out_ += c;
     }
   }
   out_ += '"';

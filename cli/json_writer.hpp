@@ -1,5 +1,7 @@
 // json_writer.hpp — a small streaming JSON writer for the `rlw` tool's output. Numbers are printed
-// in their shortest round-trip form; NaN and infinities (not JSON) become null. (Reading JSON is
+// in their shortest round-trip form; NaN and infinities (not JSON) become null. Strings are made
+// printable first (rlw/core/printable_text.hpp): control characters and bytes that are not UTF-8
+// become visible escapes, so the output is one line of valid JSON whatever a string held. (Reading JSON is
 // done through protobuf's JSON mapping, never by hand.)
 #pragma once
 

@@ -12,16 +12,20 @@
 namespace rlw::cli {
 namespace kin_commands {
 
-constexpr OptionSpec kFkOptions[] = {
-    {"robot", true, "rx90 (default) or rx130"},
-    {"joints-deg", true, "q1,q2,q3,q4,q5,q6 in degrees; without it, one vector per line on stdin"},
-};
+constexpr OptionSpec kRobot =
+    OptionSpec::text("robot", "the robot: rx90 or rx130", checkWith<&RobotSpec::fromName>).byDefault("rx90");
+constexpr OptionSpec kJoints =
+    OptionSpec::joints("joints-deg", "q1,q2,q3,q4,q5,q6 in degrees; without it, one vector per line on stdin");
+constexpr OptionSpec kPose = OptionSpec::pose(
+    "pose-mm-deg", "x,y,z,rx,ry,rz of T_base_flange (mm, X-Y-Z Euler degrees); without it, stdin");
+
+constexpr OptionSpec kFkOptions[] = {kRobot, kJoints};
 
 constexpr OptionSpec kIkOptions[] = {
-    {"robot", true, "rx90 (default) or rx130"},
-    {"pose-mm-deg", true, "x,y,z,rx,ry,rz of T_base_flange (mm, X-Y-Z Euler degrees); without it, stdin"},
-    {"reference-deg", true, "joints that settle singularities and the q ± 360° choice of joints 4 and 6"},
-    {"all", false, "print all 8 solutions, also those outside the joint limits"},
+    kRobot,
+    kPose,
+    OptionSpec::joints("reference-deg", "joints that settle singularities and the q ± 360° choice of joints 4 and 6"),
+    OptionSpec::flag("all", "print all 8 solutions, also those outside the joint limits"),
 };
 
 Result<RobotSpec> robotOf(const Arguments& args) {
@@ -38,7 +42,7 @@ void writePose(JsonWriter& w, const Pose& T) {
 }
 
 Result<std::string> forward(const RobotSpec& robot, std::string_view joints_text) {
-  const Result<std::vector<double>> deg = parseNumberList(joints_text, 6, "joints (deg)");
+  const Result<std::vector<double>> deg = parseValue(kJoints, joints_text);
   if (!deg.ok()) return deg.error();
   JointVector q = jointsFromDegrees(Eigen::Map<const JointVector>(deg->data()));
   const Eigen::Matrix4d m = dgmMatrix(robot.geometry, q);
@@ -56,7 +60,7 @@ Result<std::string> forward(const RobotSpec& robot, std::string_view joints_text
 
 Result<std::string> inverse(const RobotSpec& robot, std::string_view pose_text, const JointVector& reference,
                             bool all) {
-  const Result<std::vector<double>> v = parseNumberList(pose_text, 6, "pose (x,y,z mm, rx,ry,rz deg)");
+  const Result<std::vector<double>> v = parseValue(kPose, pose_text);
   if (!v.ok()) return v.error();
   const std::vector<double>& x = *v;
   const Pose T_B_N = Pose::fromXyzEulerDeg(x[0], x[1], x[2], x[3], x[4], x[5]);
@@ -92,19 +96,18 @@ Result<std::string> inverse(const RobotSpec& robot, std::string_view pose_text, 
 
 int runFk(const Arguments& args, Io& io) {
   const Result<RobotSpec> robot = robotOf(args);
-  if (!robot.ok()) return reportError(io, "kin fk", robot.error(), true);
+  if (!robot.ok()) return reportError(io, "kin fk", robot.error());
   if (const auto joints = args.value("joints-deg")) return runSingle(io, "kin fk", forward(*robot, *joints));
   return runBatch(io, "kin fk", [&](std::string_view line) { return forward(*robot, line); });
 }
 
 int runIk(const Arguments& args, Io& io) {
   const Result<RobotSpec> robot = robotOf(args);
-  if (!robot.ok()) return reportError(io, "kin ik", robot.error(), true);
+  if (!robot.ok()) return reportError(io, "kin ik", robot.error());
   JointVector reference = JointVector::Zero();
-  if (const auto ref = args.value("reference-deg")) {
-    const Result<std::vector<double>> deg = parseNumberList(*ref, 6, "--reference-deg");
-    if (!deg.ok()) return reportError(io, "kin ik", deg.error(), true);
-    reference = jointsFromDegrees(Eigen::Map<const JointVector>(deg->data()));
+  if (args.has("reference-deg")) {
+    const std::vector<double> deg = args.numbers("reference-deg");
+    reference = jointsFromDegrees(Eigen::Map<const JointVector>(deg.data()));
   }
   const bool all = args.has("all");
   if (const auto pose = args.value("pose-mm-deg")) {

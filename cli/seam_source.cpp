@@ -2,24 +2,16 @@
 #include "seam_source.hpp"
 
 #include "rlw/io/seam_file.hpp"
-#include "rlw/seam/standard_seam.hpp"
 
 namespace rlw::cli {
 
 Result<std::shared_ptr<const SeamModel>> loadSeam(const Arguments& args) {
-  const auto name = args.value("seam");
-  const auto file = args.value("seam-file");
-  if (name.has_value() == file.has_value()) {
-    return Error(ErrorKind::kInvalidArgument,
-                 "give exactly one of --seam NAME (line, corner, sine, curved, curved-sine) and "
-                 "--seam-file FILE");
-  }
-  Result<std::vector<SeamBasePoint>> points = Error(ErrorKind::kInternal, "");
-  if (name) {
+  Result<std::vector<SeamBasePoint>> points = Error(ErrorKind::kInternal, "neither --seam nor --seam-file");
+  if (const auto name = args.value("seam")) {
     const Result<StandardSeam> seam = standardSeamFromName(*name);
     if (!seam.ok()) return seam.error();
     points = standardSeamPoints(*seam, StandardSeamParameters{});
-  } else {
+  } else if (const auto file = args.value("seam-file")) {
     points = readSeamFile(*file);
   }
   if (!points.ok()) return points.error();

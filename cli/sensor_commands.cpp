@@ -11,16 +11,21 @@
 namespace rlw::cli {
 namespace sensor_measure_command {
 
+constexpr OptionSpec kPose = OptionSpec::pose(
+    "sensor-pose-mm-deg", "x,y,z,rx,ry,rz of T_base_sensor; without it, one pose per line on stdin");
+
 constexpr OptionSpec kOptions[] = {
-    {"seam", true, "a standard seam: line, corner, sine, curved or curved-sine"},
-    {"seam-file", true, "a seam file in the format `rlw seam points` prints"},
-    {"sensor-pose-mm-deg", true, "x,y,z,rx,ry,rz of T_base_sensor; without it, one pose per line on stdin"},
-    {"seed", true, "seed of the noise generator (default 1)"},
-    {"ideal", false, "no noise and no quantisation"},
+    kSeamNameOption,
+    kSeamFileOption,
+    kPose,
+    OptionSpec::seed("seed of the noise generator"),
+    OptionSpec::flag("ideal", "no noise and no quantisation"),
 };
 
+constexpr OptionRule kRules[] = {kOneSeamSource};
+
 Result<std::string> measureOne(LaserLineSensorModel& sensor, Random& rng, bool ideal, std::string_view pose_text) {
-  const Result<std::vector<double>> v = parseNumberList(pose_text, 6, "sensor pose (x,y,z mm, rx,ry,rz deg)");
+  const Result<std::vector<double>> v = parseValue(kPose, pose_text);
   if (!v.ok()) return v.error();
   const std::vector<double>& x = *v;
   const Pose T_B_S = Pose::fromXyzEulerDeg(x[0], x[1], x[2], x[3], x[4], x[5]);
@@ -39,11 +44,9 @@ int run(const Arguments& args, Io& io) {
   constexpr std::string_view kWords = "sensor measure";
   const auto seam = loadSeam(args);
   if (!seam.ok()) return reportError(io, kWords, seam.error());
-  const Result<std::uint64_t> seed = args.unsignedInteger("seed", 1);
-  if (!seed.ok()) return reportError(io, kWords, seed.error(), true);
   Result<LaserLineSensorModel> sensor = LaserLineSensorModel::create(LaserLineSensorSpec::falldorfS5A(), *seam);
   if (!sensor.ok()) return reportError(io, kWords, sensor.error());
-  Random rng(*seed);
+  Random rng(args.integer("seed"));
   const bool ideal = args.has("ideal");
   if (const auto pose = args.value("sensor-pose-mm-deg")) {
     return runSingle(io, kWords, measureOne(*sensor, rng, ideal, *pose));
@@ -61,6 +64,6 @@ const Command kSensorMeasureCommand = {
     "Noise and quantisation follow table 3.1 unless --ideal. When Onsheet is false the four\n"
     "features are null. Without --sensor-pose-mm-deg, reads one pose per line from standard\n"
     "input: the poses are then one moving sensor (one noise sequence).",
-    sensor_measure_command::kOptions, sensor_measure_command::run};
+    sensor_measure_command::kOptions, sensor_measure_command::run, sensor_measure_command::kRules};
 
 }  // namespace rlw::cli

@@ -1,7 +1,7 @@
 // sim_motion_command.cpp — `rlw sim motion`: the line and corner experiments of thesis 6.4.4 on the
 // emulated robot (adapters/emulator: MotionExperiment, MotionFigures), with a summary of the desired
 // motion and the tracking error, and optionally every cycle as CSV.
-#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <fmt/format.h>
@@ -20,10 +20,12 @@ namespace sim_motion_command {
 constexpr std::string_view kWords = "sim motion";
 
 constexpr OptionSpec kOptions[] = {
-    {"scenario", true, "line or corner (thesis 6.4.4, figures 6.5 and 6.7)"},
-    {"csv", true, "also write one row per 4 ms cycle to this file"},
-    {"seed", true, "seed of the emulated cell: the encoders' noise (default 1)"},
-    {"svg", true, "also plot the desired linear and rotational tool speed over time to this SVG file"},
+    OptionSpec::text("scenario", "line or corner (thesis 6.4.4, figures 6.5 and 6.7)",
+                     checkWith<motionExperimentFromName>)
+        .mandatory(),
+    OptionSpec::outputFile("csv", "also write one row per 4 ms cycle to this file"),
+    OptionSpec::seed("seed of the emulated cell: the encoders' noise"),
+    OptionSpec::outputFile("svg", "also plot the desired linear and rotational tool speed over time to this SVG file"),
 };
 
 constexpr std::string_view kCsvHeader =
@@ -31,9 +33,9 @@ constexpr std::string_view kCsvHeader =
     "degps,"
     "x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,v_mmps,w_degps,qm1_deg,qm2_deg,qm3_deg,qm4_deg,qm5_deg,qm6_deg";
 
-Status writeCsv(const std::string& path, const MotionExperiment& experiment, const MotionRun& run) {
-  std::ofstream out(path, std::ios::binary);
-  out << kCsvHeader << '\n';
+std::string csvOf(const MotionExperiment& experiment, const MotionRun& run) {
+  std::string out(kCsvHeader);
+  out += '\n';
   const Nanoseconds t0 = run.samples.front().t_ns;
   for (const JointSample& s : run.samples) {
     const ToolMotion m = toolMotion(run.info.spec.geometry, experiment.tool, experiment.frame, s);
@@ -42,19 +44,18 @@ Status writeCsv(const std::string& path, const MotionExperiment& experiment, con
     const JointVector qm = jointsToDegrees(s.q_measured_rad);
     const Eigen::Vector3d& p = m.T_F_T.position();
     const EulerXyz e = m.T_F_T.eulerXyz();
-    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                       nsToSeconds(s.t_ns - t0), q[0], q[1], q[2], q[3], q[4], q[5], qd[0], qd[1], qd[2],
-                       qd[3], qd[4], qd[5], p.x(), p.y(), p.z(), radToDeg(e.rx), radToDeg(e.ry),
-                       radToDeg(e.rz), m.linear_velocity_mm_s.norm(),
-                       radToDeg(m.angular_velocity_rad_s.norm()), qm[0], qm[1], qm[2], qm[3], qm[4], qm[5]);
+    fmt::format_to(std::back_inserter(out),
+                   "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                   nsToSeconds(s.t_ns - t0), q[0], q[1], q[2], q[3], q[4], q[5], qd[0], qd[1], qd[2], qd[3], qd[4],
+                   qd[5], p.x(), p.y(), p.z(), radToDeg(e.rx), radToDeg(e.ry), radToDeg(e.rz),
+                   m.linear_velocity_mm_s.norm(), radToDeg(m.angular_velocity_rad_s.norm()), qm[0], qm[1], qm[2],
+                   qm[3], qm[4], qm[5]);
   }
-  out.close();
-  if (!out) return Error::format(ErrorKind::kIo, "cannot write '{}'", path);
-  return {};
+  return out;
 }
 
 // The desired linear and rotational tool speed against time (thesis fig. 6.6 and 6.8).
-Status writeSpeedPlot(const std::string& path, const MotionExperiment& experiment, const MotionRun& run) {
+Result<std::string> speedPlotOf(const MotionExperiment& experiment, const MotionRun& run) {
   PlotSeries v{"linear speed (mm/s)", {}, {}, false};
   PlotSeries w{"rotational speed (deg/s)", {}, {}, false};
   const Nanoseconds t0 = run.samples.front().t_ns;
@@ -71,35 +72,35 @@ Status writeSpeedPlot(const std::string& path, const MotionExperiment& experimen
   plot.x_label = "time (s)";
   plot.y_label = "speed";
   plot.series = {std::move(v), std::move(w)};
-  return writeSvg(path, plot);
+  return renderSvg(plot);
 }
 
 int run(const Arguments& args, Io& io) {
-  const auto name = args.value("scenario");
-  if (!name) {
-    return reportError(
-        io, kWords, Error(ErrorKind::kInvalidArgument, "--scenario NAME is required; names: line, corner"));
-  }
-  const Result<MotionExperimentKind> kind = motionExperimentFromName(*name);
-  if (!kind.ok()) return reportError(io, kWords, kind.error(), true);
-  const Result<std::uint64_t> seed = args.unsignedInteger("seed", 1);
-  if (!seed.ok()) return reportError(io, kWords, seed.error(), true);
+  const Result<MotionExperimentKind> kind = motionExperimentFromName(*args.value("scenario"));
+  if (!kind.ok()) return reportError(io, kWords, kind.error());
+  const std::uint64_t seed = args.integer("seed");
 
   EmulatedCellConfig config = EmulatedCellConfig::defaults();
-  config.seed = *seed;
+  config.seed = seed;
   Result<std::unique_ptr<EmulatedCell>> cell = EmulatedCell::create(config);
   if (!cell.ok()) return reportError(io, kWords, cell.error());
   const MotionExperiment experiment = MotionExperiment::make(*kind);
   const Result<MotionRun> run = runMotionExperiment((*cell)->robot(), **cell, experiment);
   if (!run.ok()) return reportError(io, kWords, run.error());
-  if (const auto csv = args.value("csv")) {
-    if (Status written = writeCsv(*csv, experiment, *run); !written.ok()) {
+  if (run->samples.size() < 2) {
+    return reportError(io, kWords,
+                       Error::format(ErrorKind::kInconclusive, "the {} experiment recorded {} samples; nothing to report",
+                                     toString(*kind), run->samples.size()));
+  }
+  if (args.has("csv")) {
+    if (const Status written = writeOutputFile(args, "csv", csvOf(experiment, *run)); !written) {
       return reportError(io, kWords, written.error());
     }
   }
-
-  if (const auto svg = args.value("svg")) {
-    if (Status written = writeSpeedPlot(*svg, experiment, *run); !written.ok()) {
+  if (args.has("svg")) {
+    const Result<std::string> svg = speedPlotOf(experiment, *run);
+    if (!svg.ok()) return reportError(io, kWords, svg.error());
+    if (const Status written = writeOutputFile(args, "svg", *svg); !written) {
       return reportError(io, kWords, written.error());
     }
   }
@@ -117,9 +118,9 @@ int run(const Arguments& args, Io& io) {
   w.key("max_tracking_error_mm").value(f.max_tracking_error_mm);
   w.key("max_tracking_error_constant_velocity_mm").value(f.max_tracking_error_constant_velocity_mm);
   w.key("cycles").value(static_cast<std::uint64_t>(run->samples.size() - 1));
-  w.key("seed").value(*seed);
+  w.key("seed").value(seed);
   w.endObject();
-  io.out << w.str() << '\n';
+  printLine(io, w.str());
   return kExitOk;
 }
 

@@ -14,43 +14,32 @@ namespace sim_sync_command {
 constexpr std::string_view kWords = "sim sync";
 
 constexpr OptionSpec kOptions[] = {
-    {"delay-ms", true, "the sensor's mean delay from trigger to image, ms (default 4.9)"},
-    {"jitter-ms", true,
-     "its peak-to-peak jitter, ms: the jitter sources scaled, the mean kept (default 0.6)"},
-    {"freq-hz", true, "the sine's frequency, Hz (default 1.5)"},
-    {"amplitude-mm", true, "the sine's amplitude along y_S, mm (default 2)"},
-    {"loss", true, "the fraction of result packets lost, in [0, 1) (default 0)"},
-    {"seed", true, "seed of the emulated cell (default 1)"},
-    {"free-running", false, "the sensor runs free; results are stamped with their arrival time"},
-    {"json", false, "JSON output (the only form; accepted for scripts)"},
+    kDelayOption,
+    kJitterOption,
+    OptionSpec::number("freq-hz", "the sine's frequency")
+        .within(kSineFrequencyRange, "Hz", kSineFrequencyWhy)
+        .byDefault("1.5"),
+    OptionSpec::number("amplitude-mm", "the sine's amplitude along y_S")
+        .within(Range::closed(0.001, 7.0), "mm",
+                "from the encoders' resolution at the sensor (1 µrad at about 1 m) to half the 14 mm scan line")
+        .byDefault("2"),
+    kLossOption,
+    OptionSpec::seed("seed of the emulated cell"),
+    OptionSpec::flag("free-running", "the sensor runs free; results are stamped with their arrival time"),
+    OptionSpec::flag("json", "JSON output (the only form; accepted for scripts)"),
 };
 
 int run(const Arguments& args, Io& io) {
-  const Result<SyncCellOptions> options = syncCellOptions(args);
-  if (!options.ok()) return reportError(io, kWords, options.error(), true);
-  const Result<double> frequency = args.number("freq-hz", 1.5);
-  if (!frequency.ok()) return reportError(io, kWords, frequency.error(), true);
-  if (!(*frequency > 0.0 && *frequency <= 50.0)) {
-    return reportError(io, kWords,
-                       Error::format(ErrorKind::kInvalidArgument,
-                                     "--freq-hz {}: give a frequency in (0, 50] Hz", *frequency),
-                       true);
+  const SyncCellOptions options = syncCellOptions(args);
+  Result<SyncCell> cell = makeSyncCell(options);
+  if (!cell.ok()) {
+    // The timing is refused when --delay-ms and --jitter-ms do not go together: the command line.
+    return cell.error().kind() == ErrorKind::kInvalidArgument ? reportUsageError(io, kWords, cell.error())
+                                                              : reportError(io, kWords, cell.error());
   }
-  const Result<double> amplitude = args.number("amplitude-mm", 2.0);
-  if (!amplitude.ok()) return reportError(io, kWords, amplitude.error(), true);
-  if (!(*amplitude > 0.0 && *amplitude <= 7.0)) {
-    return reportError(
-        io, kWords,
-        Error::format(ErrorKind::kInvalidArgument,
-                      "--amplitude-mm {}: give an amplitude in (0, 7] mm (the scan line is 14 mm)",
-                      *amplitude),
-        true);
-  }
-  Result<SyncCell> cell = makeSyncCell(*options);
-  if (!cell.ok()) return reportError(io, kWords, cell.error());
   const SensorMode mode = args.has("free-running") ? SensorMode::kFreeRunning : SensorMode::kTriggered;
-  const Result<conformance::SyncRun> sync =
-      conformance::runSync(cell->under_test, syncExperimentSettings(*frequency, *amplitude, mode));
+  const Result<conformance::SyncRun> sync = conformance::runSync(
+      cell->under_test, syncExperimentSettings(args.number("freq-hz"), args.number("amplitude-mm"), mode));
   if (!sync.ok()) return reportError(io, kWords, sync.error());
   const SineExperimentAnalysis& a = sync->analysis;
   JsonWriter w;
@@ -62,7 +51,7 @@ int run(const Arguments& args, Io& io) {
   w.key("results").value(static_cast<std::uint64_t>(a.results));
   w.key("dropped").value(static_cast<std::uint64_t>(a.dropped));
   w.endObject();
-  io.out << w.str() << '\n';
+  printLine(io, w.str());
   return kExitOk;
 }
 
@@ -88,7 +77,8 @@ const Command kSimSyncCommand = {
     "--free-running: the sensor acquires at its own 200 Hz and\n"
     "results carry their arrival time only; dT is then the (negative) offset from arrival to image,\n"
     "true_delay_ms its true mean, and the residual shows what running without triggers costs.\n"
-    "Errors: a bad option exits 2; a sine the robot cannot follow exits 1.",
+    "Errors: a bad option exits 2; a sine the robot cannot follow exits 1. At most 30 s of the cell's\n"
+    "time (3 periods at 0.1 Hz): about 2 s.",
     sim_sync_command::kOptions,
     sim_sync_command::run};
 

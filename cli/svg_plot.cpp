@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <limits>
 
 #include <fmt/format.h>
+
+#include "rlw/io/text_io.hpp"
 
 namespace rlw::cli {
 namespace {
@@ -43,7 +43,7 @@ double niceStep(double span, int count) {
   return nice * magnitude;
 }
 
-struct Range {
+struct AxisRange {
   double lo = std::numeric_limits<double>::infinity();
   double hi = -std::numeric_limits<double>::infinity();
   void add(double v) {
@@ -62,8 +62,8 @@ struct Range {
 }  // namespace
 
 Result<std::string> renderSvg(const PlotSpec& plot) {
-  Range xr;
-  Range yr;
+  AxisRange xr;
+  AxisRange yr;
   for (const PlotSeries& s : plot.series) {
     if (s.x.size() != s.y.size()) {
       return Error::format(ErrorKind::kInvalidArgument, "plot series '{}' has {} x values and {} y values",
@@ -181,21 +181,7 @@ Result<std::string> renderSvg(const PlotSpec& plot) {
 Status writeSvg(const std::string& path, const PlotSpec& plot) {
   const Result<std::string> svg = renderSvg(plot);
   if (!svg.ok()) return svg.error();
-  const std::string temporary = path + ".part";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << *svg;
-    out.close();
-    if (!out) {
-      std::remove(temporary.c_str());
-      return Error::format(ErrorKind::kIo, "cannot write the plot '{}'", path);
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    return Error::format(ErrorKind::kIo, "cannot write the plot '{}'", path);
-  }
-  return {};
+  return writeTextFile(path, *svg, "the plot");
 }
 
 }  // namespace rlw::cli

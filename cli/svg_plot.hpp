@@ -31,8 +31,8 @@ struct PlotSpec {
 /// is set and an x is not positive.
 Result<std::string> renderSvg(const PlotSpec& plot);
 
-/// renderSvg, written to `path`. kIo when the file cannot be written (nothing is left half
-/// written: the document goes to a temporary file that is renamed over `path`).
+/// renderSvg, written to `path` through rlw::writeTextFile: kIo when the file cannot be written
+/// (nothing is left half written: the document goes to a temporary file renamed over `path`).
 Status writeSvg(const std::string& path, const PlotSpec& plot);
 
 }  // namespace rlw::cli

@@ -6,43 +6,12 @@
 #include <unordered_map>
 
 namespace rlw::cli {
-namespace {
-
-Result<std::optional<double>> optionalNumber(const Arguments& args, std::string_view name) {
-  if (!args.has(name)) return std::optional<double>{};
-  const Result<double> v = args.number(name, 0.0);
-  if (!v.ok()) return v.error();
-  return std::optional<double>(*v);
-}
-
-}  // namespace
-
-Result<SyncCellOptions> syncCellOptions(const Arguments& args) {
+SyncCellOptions syncCellOptions(const Arguments& args) {
   SyncCellOptions out;
-  const Result<std::optional<double>> delay = optionalNumber(args, "delay-ms");
-  if (!delay.ok()) return delay.error();
-  if (*delay && !(**delay > 0.0)) {
-    return Error::format(ErrorKind::kInvalidArgument, "--delay-ms {}: the mean delay must be positive",
-                         **delay);
-  }
-  out.delay_ms = *delay;
-  const Result<std::optional<double>> jitter = optionalNumber(args, "jitter-ms");
-  if (!jitter.ok()) return jitter.error();
-  if (*jitter && !(**jitter > 0.0)) {
-    return Error::format(ErrorKind::kInvalidArgument,
-                         "--jitter-ms {}: the peak-to-peak jitter must be positive", **jitter);
-  }
-  out.jitter_ms = *jitter;
-  const Result<double> loss = args.number("loss", 0.0);
-  if (!loss.ok()) return loss.error();
-  if (!(*loss >= 0.0 && *loss < 1.0)) {
-    return Error::format(ErrorKind::kInvalidArgument,
-                         "--loss {}: give the fraction of results lost, in [0, 1)", *loss);
-  }
-  out.loss_fraction = *loss;
-  const Result<std::uint64_t> seed = args.unsignedInteger("seed", 1);
-  if (!seed.ok()) return seed.error();
-  out.seed = *seed;
+  if (args.has("delay-ms")) out.delay_ms = args.number("delay-ms");
+  if (args.has("jitter-ms")) out.jitter_ms = args.number("jitter-ms");
+  if (args.spec("loss") != nullptr) out.loss_fraction = args.number("loss");
+  out.seed = args.integer("seed");
   return out;
 }
 
@@ -62,11 +31,12 @@ Result<EmulatedSensorTiming> syncTiming(const SyncCellOptions& options) {
     timing.clock_drift_ppm = std::clamp(timing.clock_drift_ppm * scale, -1000.0, 1000.0);
   }
   timing.fixed_latency_ms += mean_ms - timing.meanDelayMs();
+  if (timing.fixed_latency_ms < 0.0 && timing.fixed_latency_ms > -1e-9) timing.fixed_latency_ms = 0.0;  // rounding
   if (timing.fixed_latency_ms < 0.0) {
     return Error::format(
         ErrorKind::kInvalidArgument,
-        "a mean delay of {:g} ms with a jitter of {:g} ms would need a fixed latency of {:.3f} ms; "
-        "the delay must be at least {:.3f} ms (half the acquisition and the jitter sources' mean)",
+        "--delay-ms {:g} and --jitter-ms {:g} conflict: the fixed latency would be {:.3f} ms; with that "
+        "jitter the delay must be at least {:.3f} ms (half the acquisition and the jitter sources' mean)",
         mean_ms, timing.jitterMs(), timing.fixed_latency_ms, mean_ms - timing.fixed_latency_ms);
   }
   if (const Status valid = timing.validate(); !valid) {
@@ -104,7 +74,8 @@ Result<SyncCell> makeSyncCell(const SyncCellOptions& options) {
 }
 
 int syncPeriods(double frequency_hz) {
-  return std::max(3, static_cast<int>(std::lround(4.0 * frequency_hz)));
+  // Clamped before the conversion: no frequency, however absurd, overflows the int.
+  return static_cast<int>(std::clamp(std::round(4.0 * frequency_hz), 3.0, 1000.0));
 }
 
 SineExperimentSettings syncExperimentSettings(double frequency_hz, double amplitude_mm, SensorMode mode) {

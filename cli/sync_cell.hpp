@@ -16,6 +16,28 @@
 
 namespace rlw::cli {
 
+/// The options the sync commands share, with their ranges and why (docs/cli.md, "Ranges").
+inline constexpr OptionSpec kDelayOption =
+    OptionSpec::number("delay-ms", "the sensor's mean delay from trigger to image, ms (default 4.9)")
+        .within(Range::closed(2.1, 18.0), "ms",
+                "at least half the 3.5 ms acquisition and the jitter sources' mean (more with --jitter-ms); at "
+                "most what the 0-20 ms search finds with room for the jitter");
+inline constexpr OptionSpec kJitterOption =
+    OptionSpec::number("jitter-ms",
+                       "its peak-to-peak jitter, ms: the jitter sources scaled, the mean kept (default 0.6)")
+        .within(Range::closed(0.01, 3.0), "ms",
+                "the sensor polls at most at 1 MHz; above 3 ms the sensor skips triggers and the mean delay of the "
+                "rest is no longer the one set");
+inline constexpr OptionSpec kLossOption =
+    OptionSpec::number("loss", "the fraction of result packets lost")
+        .within(Range::fromBelow(0.0, 1.0), "",
+                "a fraction; when too few results are left the estimate says so and fails (exit 1)")
+        .byDefault("0");
+/// The range of a sine's frequency, for --freq-hz and --frequencies-hz.
+inline constexpr Range kSineFrequencyRange = Range::closed(0.1, 20.0);
+inline constexpr std::string_view kSineFrequencyWhy =
+    "3 periods in at most 30 s of the cell's time; at 200 triggers a second at least 10 results a period";
+
 struct SyncCellOptions {
   /// The mean delay ΔT, ms, set through the sensor's fixed latency; nullopt: the default 4.9 ms.
   std::optional<double> delay_ms;
@@ -27,15 +49,15 @@ struct SyncCellOptions {
   std::uint64_t seed = 1;
 };
 
-/// Reads --delay-ms, --jitter-ms, --loss and --seed, those the command allows. kInvalidArgument
-/// for a value that is no number or out of range (the message says what is allowed).
-Result<SyncCellOptions> syncCellOptions(const Arguments& args);
+/// Reads --delay-ms, --jitter-ms, --loss and --seed (ranges checked by the option layer).
+SyncCellOptions syncCellOptions(const Arguments& args);
 
 /// The default timing with the jitter sources scaled by J / jitterMs() (all three ranges about
 /// zero, so every source keeps its shape; the sensor clock's drift with the poll period, so that
 /// its polls still slide through the trigger grid over a run) and the fixed latency set so that
-/// meanDelayMs() is D (or stays the default's). kInvalidArgument when a value leaves the
-/// emulator's ranges, naming it.
+/// meanDelayMs() is D (or stays the default's). kInvalidArgument — a usage error: the two options
+/// conflict — when the delay is too short for the jitter (the fixed latency would be negative) or
+/// a value leaves the emulator's ranges, naming it.
 Result<EmulatedSensorTiming> syncTiming(const SyncCellOptions& options);
 
 struct SyncCell {
@@ -48,7 +70,7 @@ struct SyncCell {
 Result<SyncCell> makeSyncCell(const SyncCellOptions& options);
 
 /// The periods of the sine at a frequency: 4 s of it, at least 3 (6 at 1.5 Hz, as the thesis'
-/// figure 6.12 shows).
+/// figure 6.12 shows). For a frequency in kSineFrequencyRange: 3 to 80.
 int syncPeriods(double frequency_hz);
 
 /// The settings of one experiment: the mode's defaults (conformance::syncSettings) with this

@@ -121,17 +121,18 @@ TEST(Conformance, UnknownNamesAreUsageErrorsListingWhatIsAllowed) {
   EXPECT_EQ(robot.code, 2);
   EXPECT_TRUE(robot.out.empty());
   EXPECT_EQ(robot.err,
-            "rlw conformance: not_found: unknown robot adapter 'acme'; this build certifies: emulator\n");
+            "rlw conformance: not_found: --robot: unknown robot adapter 'acme'; this build certifies: emulator\n");
   const Outcome profile = runRlw({"conformance", "--robot", "emulator", "--profile", "Robot.Dance"});
   EXPECT_EQ(profile.code, 2);
   EXPECT_EQ(
       profile.err,
-      "rlw conformance: not_found: unknown profile 'Robot.Dance'; profiles are: Robot.Motion, Cell.Sync\n");
+      "rlw conformance: not_found: --profile: unknown profile 'Robot.Dance'; profiles are: Robot.Motion, "
+      "Cell.Sync\n");
   const Outcome sensor = runRlw({"conformance", "--robot", "emulator", "--sensor", "falldorf"});
   EXPECT_EQ(sensor.code, 2);
   EXPECT_EQ(
       sensor.err,
-      "rlw conformance: not_found: unknown sensor adapter 'falldorf'; this build certifies: emulator\n");
+      "rlw conformance: not_found: --sensor: unknown sensor adapter 'falldorf'; this build certifies: emulator\n");
   const Outcome cell = runRlw({"conformance", "--robot", "emulator", "--profile", "Cell.Sync"});
   EXPECT_EQ(cell.code, 2);
   EXPECT_TRUE(cell.out.empty());

@@ -85,7 +85,9 @@ TEST(Kin, BatchModeReadsOneVectorPerLine) {
   const auto error = parseJson(out[1]);
   EXPECT_EQ(error.fields().at("error").struct_value().fields().at("kind").string_value(), "invalid_argument");
   EXPECT_NE(out[2].find("\"robot\":\"rx90\""), std::string::npos);
-  EXPECT_EQ(o.err, "rlw kin fk: line 4: invalid_argument: joints (deg): got 3 numbers in '1,2,3'; give exactly 6, comma-separated\n");
+  EXPECT_EQ(o.err,
+            "rlw kin fk: line 4: invalid_argument: --joints-deg: got 3 numbers in '1,2,3'; give exactly 6, "
+            "comma-separated\n");
 }
 
 TEST(Kin, IkBatchOfManyPoses) {

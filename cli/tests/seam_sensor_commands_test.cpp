@@ -114,7 +114,8 @@ TEST(SensorMeasure, NeedsExactlyOneSeamSource) {
   EXPECT_EQ(runRlw({"sensor", "measure", "--sensor-pose-mm-deg", "0,0,0,0,0,0"}).code, 2);
   const Outcome o = runRlw({"sensor", "measure", "--seam-file", "/nonexistent.json", "--sensor-pose-mm-deg", "0,0,0,0,0,0"});
   EXPECT_EQ(o.code, 1);
-  EXPECT_NE(o.err.find("cannot open seam file"), std::string::npos);
+  EXPECT_EQ(o.err,
+            "rlw sensor measure: io: --seam-file '/nonexistent.json': cannot open it: No such file or directory\n");
 }
 
 TEST(SensorMeasure, BatchModeIsOneMovingSensor) {

@@ -99,7 +99,8 @@ TEST(SimSync, BadOptionsAreOneLineUsageErrors) {
   }
   // The message says what is allowed.
   EXPECT_EQ(runRlw({"sim", "sync", "--loss", "1"}).err,
-            "rlw sim sync: invalid_argument: --loss 1: give the fraction of results lost, in [0, 1)\n");
+            "rlw sim sync: invalid_argument: --loss '1' is outside [0, 1): a fraction; when too few results are "
+            "left the estimate says so and fails (exit 1)\n");
 }
 
 TEST(SimSync, ASineTheArmCannotFollowFails) {

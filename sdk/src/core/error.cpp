@@ -19,6 +19,7 @@ std::string_view toString(ErrorKind kind) noexcept {
     case ErrorKind::kNotFound: return "not_found";
     case ErrorKind::kIo: return "io";
     case ErrorKind::kParse: return "parse";
+    case ErrorKind::kInconclusive: return "inconclusive";
     case ErrorKind::kInternal: return "internal";
   }
   return "unknown";

@@ -28,6 +28,8 @@ enum class ErrorKind {
   kNotFound,         ///< a named item (seam, robot, profile, file) does not exist
   kIo,               ///< reading or writing a file or stream failed
   kParse,            ///< input text could not be parsed
+  kInconclusive,     ///< the data do not determine the result with the confidence required (a
+                     ///< signal below the noise, too few values): no number is better than a wrong one
   kInternal,         ///< a broken invariant inside RLW: please report it
 };
 

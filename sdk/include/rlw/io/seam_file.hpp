@@ -14,11 +14,16 @@
 
 namespace rlw {
 
-/// Parses seam-file JSON. Fails with kParse (malformed JSON, unknown fields) or kInvalidArgument
-/// (a point without exactly three position or normal values), naming the point.
+/// Parses seam-file JSON. Fails with kParse when it is not JSON or not of this format, saying in
+/// plain words where (the point and field, what it holds, what is allowed), or kInvalidArgument
+/// for a point without exactly three position or normal values, or a coordinate beyond
+/// ±kMaxCoordinateMm (rlw/core/input_limits.hpp), naming the point. Messages are printable
+/// (rlw/core/printable_text.hpp): what they quote from the file is escaped.
 Result<std::vector<SeamBasePoint>> parseSeamPointsJson(std::string_view json);
 
-/// Reads and parses a seam file; kIo when the file cannot be read.
+/// Reads and parses a seam file of at most kMaxSeamFileBytes; kIo when the file cannot be read or
+/// is a directory, kInvalidArgument when it is larger; the errors of parseSeamPointsJson,
+/// prefixed with the file's name.
 Result<std::vector<SeamBasePoint>> readSeamFile(const std::string& path);
 
 /// The JSON text of a seam file (one line, no trailing newline).
