@@ -46,6 +46,8 @@ int run(const Arguments& args, Io& io) {
   w.beginObject();
   w.key("true_delay_ms").value(trueDelayMs(*cell, *sync));
   w.key("estimated_delay_ms").value(outputMs(a.delay.delay_ns));
+  w.key("delay_standard_error_ms").value(outputMs(a.delay.standard_error_ns));
+  w.key("mse_depth_to_noise").value(a.delay.depthToNoise());
   w.key("residual_max_um").value(a.residual_max_um);
   w.key("residual_rms_um").value(a.residual_rms_um);
   w.key("results").value(static_cast<std::uint64_t>(a.results));
@@ -68,8 +70,12 @@ const Command kSimSyncCommand = {
     "is the minimum of the MSE between the sensor's and the robot's displacement (eq. 6.28-6.29) on\n"
     "a 0.2 ms grid, refined by a parabola; the results are then synchronised with it (eq. 6.26-6.27,\n"
     "6.1), and the residual is the spread of the seam points across the seam (fig. 6.15). Prints\n"
-    "  {\"true_delay_ms\":..,\"estimated_delay_ms\":..,\"residual_max_um\":..,\"residual_rms_um\":..,\n"
-    "   \"results\":N,\"dropped\":N}\n"
+    "  {\"true_delay_ms\":..,\"estimated_delay_ms\":..,\"delay_standard_error_ms\":..,\"mse_depth_to_noise\":..,\n"
+    "   \"residual_max_um\":..,\"residual_rms_um\":..,\"results\":N,\"dropped\":N}\n"
+    "delay_standard_error_ms is how sure the estimate is, from the noise at the MSE minimum and its\n"
+    "curvature; mse_depth_to_noise how far the MSE rises over the search against its minimum. An\n"
+    "estimate below the stated confidence (fewer than 32 results, a depth below 1, a standard error\n"
+    "above 0.2 ms) is refused, exit 1, rather than printed (docs/sync.md).\n"
     "true_delay_ms is the emulated sensor's mean delay; results the sensor results received, dropped\n"
     "those not placed (off-sheet, skipped, unknown trigger). --delay-ms sets the mean delay through\n"
     "the fixed latency; --jitter-ms scales the network, poll and start jitter together to that\n"
@@ -77,8 +83,8 @@ const Command kSimSyncCommand = {
     "--free-running: the sensor acquires at its own 200 Hz and\n"
     "results carry their arrival time only; dT is then the (negative) offset from arrival to image,\n"
     "true_delay_ms its true mean, and the residual shows what running without triggers costs.\n"
-    "Errors: a bad option exits 2; a sine the robot cannot follow exits 1. At most 30 s of the cell's\n"
-    "time (3 periods at 0.1 Hz): about 2 s.",
+    "Errors: a bad option exits 2; a sine the robot cannot follow, or an estimate not sure enough, exits\n"
+    "1. At most 30 s of the cell's time (3 periods at 0.1 Hz): about 2 s.",
     sim_sync_command::kOptions,
     sim_sync_command::run};
 

@@ -48,6 +48,7 @@ struct SweepPoint {
   int periods = 0;
   std::optional<Error> error;  ///< the frequency failed: no figures
   double estimated_delay_ms = 0.0;
+  double standard_error_ms = 0.0;
   double residual_max_um = 0.0;
   double residual_rms_um = 0.0;
 };
@@ -119,6 +120,7 @@ int run(const Arguments& args, Io& io) {
     if (sync.ok()) {
       const SineExperimentAnalysis& a = sync->analysis;
       point.estimated_delay_ms = outputMs(a.delay.delay_ns);
+      point.standard_error_ms = outputMs(a.delay.standard_error_ns);
       point.residual_max_um = a.residual_max_um;
       point.residual_rms_um = a.residual_rms_um;
       io.err << fmt::format(" {:.3g} mm: delay {:.3f} ms\n", point.amplitude_mm, point.estimated_delay_ms);
@@ -154,6 +156,7 @@ int run(const Arguments& args, Io& io) {
       w.endObject();
     } else {
       w.key("estimated_delay_ms").value(p.estimated_delay_ms);
+      w.key("delay_standard_error_ms").value(p.standard_error_ms);
       w.key("link_shift_ms").value(elasticity.sineDelayShiftMs(p.frequency_hz));
       w.key("residual_max_um").value(p.residual_max_um);
       w.key("residual_rms_um").value(p.residual_rms_um);
@@ -186,8 +189,9 @@ const Command kSimSyncSweepCommand = {
     "cannot follow 2 mm (its joint acceleration limits, from about 10 Hz) the amplitude is lowered by\n"
     "20 % until it can (down to 1 µm, the smallest --amplitude-mm of `rlw sim sync`). Prints\n"
     "  {\"true_delay_ms\":..,\"seed\":N,\"points\":[{\"frequency_hz\":..,\"amplitude_mm\":..,\"periods\":..,\n"
-    "   \"estimated_delay_ms\":..,\"link_shift_ms\":..,\"residual_max_um\":..,\"residual_rms_um\":..},..]}\n"
-    "A frequency that fails (the arm cannot follow even 1 µm, the analysis fails) has\n"
+    "   \"estimated_delay_ms\":..,\"delay_standard_error_ms\":..,\"link_shift_ms\":..,\"residual_max_um\":..,\n"
+    "   \"residual_rms_um\":..},..]}\n"
+    "A frequency that fails (the arm cannot follow even 1 µm; the estimate is not sure enough) has\n"
     "{\"frequency_hz\",\"amplitude_mm\",\"periods\",\"error\":{\"kind\",\"message\"}} instead of figures; the\n"
     "others are kept, printed and plotted, and the exit code is 1.\n"
     "link_shift_ms is what the emulator's elastic links predict for the delay found: the encoders\n"

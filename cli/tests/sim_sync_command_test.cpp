@@ -22,12 +22,13 @@ google::protobuf::Struct sync(const std::vector<std::string>& options) {
   return parseJson(o.out);
 }
 
-TEST(SimSync, PrintsExactlyTheSixFiguresAndFindsTheDelay) {
+TEST(SimSync, PrintsExactlyTheEightFiguresAndFindsTheDelay) {
   const Outcome o = runRlw({"sim", "sync", "--json"});
   ASSERT_EQ(o.code, 0) << o.err;
   // Exactly these keys, in this order.
-  const std::string keys[] = {
-      "true_delay_ms", "estimated_delay_ms", "residual_max_um", "residual_rms_um", "results", "dropped"};
+  const std::string keys[] = {"true_delay_ms",   "estimated_delay_ms", "delay_standard_error_ms",
+                              "mse_depth_to_noise", "residual_max_um", "residual_rms_um",
+                              "results",         "dropped"};
   std::size_t at = 0;
   for (const std::string& k : keys) {
     const std::size_t found = o.out.find("\"" + k + "\":", at);
@@ -35,7 +36,11 @@ TEST(SimSync, PrintsExactlyTheSixFiguresAndFindsTheDelay) {
     at = found;
   }
   const auto json = parseJson(o.out);
-  EXPECT_EQ(json.fields().size(), 6U) << o.out;
+  EXPECT_EQ(json.fields().size(), 8U) << o.out;
+  // How sure: over seeds 1-20 the error's spread is 0.021 ms (docs/sync.md); the estimate says so.
+  EXPECT_GT(field(json, "delay_standard_error_ms"), 0.01);
+  EXPECT_LT(field(json, "delay_standard_error_ms"), 0.04);
+  EXPECT_GT(field(json, "mse_depth_to_noise"), 100.0);
   EXPECT_EQ(o.out.rfind("{\"true_delay_ms\":4.9,", 0), 0U) << o.out;
   EXPECT_NEAR(field(json, "estimated_delay_ms"), 4.9, 0.1);
   EXPECT_LE(field(json, "residual_max_um"), 40.0);

@@ -249,13 +249,13 @@ TEST(BrokenCell, SwappedLabelsAreMispaired) {
 }
 
 TEST(BrokenCell, ResultsNumberedByArrivalAfterLossesFailTheLossCheck) {
-  // Every lost result shifts the numbers of all that follow by a trigger period: the delay found
-  // drifts off the search range, and the check fails with that.
+  // Every lost result shifts the numbers of all that follow by a trigger period: no single delay
+  // aligns the results with the joints, and the estimate refuses to give one (kInconclusive).
   const CheckOutcome outcome = checkLostResultsNotMispaired(brokenCell({SensorFault::kNumbersByArrival}));
   EXPECT_FALSE(outcome.passed());
   ASSERT_EQ(outcome.problems.size(), 1U);
-  EXPECT_NE(outcome.problems.front().find("the smallest MSE lies at the edge of the search"),
-            std::string::npos)
+  EXPECT_NE(outcome.problems.front().find("inconclusive: "), std::string::npos) << outcome.problems.front();
+  EXPECT_NE(outcome.problems.front().find("the series do not belong together"), std::string::npos)
       << outcome.problems.front();
 }
 

@@ -135,6 +135,30 @@ SineOutcome sineExperiment(const OscillationMove& move, bool ideal) {
   return {*analysis, cell->sensor().counters()};
 }
 
+// Three periods at 1e-10 Hz would take 3e10 s: once computed in nanoseconds it overflowed ("the sine
+// motion of -9223372036.9 s"). It is refused before the robot or the sensor does anything.
+TEST(SineExperiment, RefusesAMotionLongerThanItsBoundBeforeAnythingMoves) {
+  auto cell = makeCell();
+  moveSensorOverSeam(*cell);
+  SineExperimentSettings settings;
+  settings.move = sine(2.0, 1e-10, 3);
+  const Result<SineExperimentRecord> record =
+      runSineExperiment(cell->robot(), cell->sensor(), *cell, sensorTool(), settings);
+  ASSERT_FALSE(record.ok());
+  EXPECT_EQ(record.error().kind(), ErrorKind::kInvalidArgument);
+  EXPECT_EQ(record.error().message(),
+            "the sine experiment of 3 periods at 1e-10 Hz would take 3e+10 s; at most 600 s is allowed");
+  EXPECT_FALSE(statusOf(cell->robot()).moving);
+  // The longest allowed runs: 3 periods at 0.005 Hz are 600 s (not run here: the bound is the point).
+  settings.move = sine(2.0, 3.0 / 600.0, 3);
+  settings.trigger_rate_hz = 0.0;
+  EXPECT_NE(runSineExperiment(cell->robot(), cell->sensor(), *cell, sensorTool(), settings)
+                .error()
+                .message()
+                .find("triggers at 0 Hz"),
+            std::string_view::npos);
+}
+
 // Thesis 6.5.2: at 1.5 Hz and 2 mm the delay found is the sensor's (4.9 ms) and the synchronised
 // residual is tens of micrometres.
 TEST(SineExperiment, FindsTheSensorsDelayOnTheEmulatedCell) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/QR>
 
@@ -16,7 +17,25 @@ Status DelaySearch::validate() const noexcept {
                          "positive steps",
                          min_ns, max_ns, step_ns, resample_ns);
   }
+  // max − min in ns cannot overflow for searches within ±1e18 ns; wider ones are refused first.
+  constexpr Nanoseconds kLimit = 1'000'000'000'000'000'000;
+  if (min_ns < -kLimit || max_ns > kLimit || step_ns > kLimit || resample_ns > kLimit || (max_ns - min_ns) / step_ns + 1 > kMaxGridValues) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "delay search [{:.3f}, {:.3f}] ms in steps of {:.3f} ms has more than {} values of ΔT",
+                         nsToMilliseconds(min_ns), nsToMilliseconds(max_ns), nsToMilliseconds(step_ns),
+                         kMaxGridValues);
+  }
+  if (min_values < 4 || !(min_depth_to_noise >= 0.0) || max_standard_error_ns <= 0) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "delay search: min_values {} (at least 4), min_depth_to_noise {} (at least 0) and "
+                         "max_standard_error_ns {} (positive)",
+                         min_values, min_depth_to_noise, max_standard_error_ns);
+  }
   return {};
+}
+
+double DelayEstimate::depthToNoise() const noexcept {
+  return mse_min > 0.0 ? mse_depth / mse_min : std::numeric_limits<double>::infinity();
 }
 
 bool interpolateSeries(std::span<const TimedValue> series, Nanoseconds t, double& value) noexcept {
@@ -49,6 +68,23 @@ Result<DelayEstimate> estimateDelay(std::span<const TimedValue> robot, std::span
     return Error(ErrorKind::kInvalidArgument,
                  "the robot and sensor series do not overlap by more than the delay search range");
   }
+  const std::int64_t grid_values = (search.max_ns - search.min_ns) / search.step_ns + 1;
+  const std::int64_t time_points = (end - start) / search.resample_ns + 1;
+  if (time_points > DelaySearch::kMaxComparisons / grid_values) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "the series overlap by {:.1f} s: {} points every {:.3f} ms times {} values of ΔT is more "
+                         "than the {} comparisons allowed",
+                         nsToSeconds(end - start), time_points, nsToMilliseconds(search.resample_ns), grid_values,
+                         DelaySearch::kMaxComparisons);
+  }
+  DelayEstimate out;
+  for (const TimedValue& v : sensor) out.values += (v.t_ns >= start && v.t_ns <= end) ? 1U : 0U;
+  if (out.values < search.min_values) {
+    return Error::format(ErrorKind::kInconclusive,
+                         "too few results to estimate ΔT: {} sensor values in the compared {:.2f} s; at least {} "
+                         "are needed",
+                         out.values, nsToSeconds(end - start), search.min_values);
+  }
   std::vector<double> ys;
   std::vector<Nanoseconds> ts;
   for (Nanoseconds t = start; t <= end; t += search.resample_ns) {
@@ -62,12 +98,23 @@ Result<DelayEstimate> estimateDelay(std::span<const TimedValue> robot, std::span
   for (const double v : ys) mean_s += v;
   mean_s /= static_cast<double>(ys.size());
 
-  DelayEstimate out;
   std::vector<double> yr(ys.size());
   for (Nanoseconds delay = search.min_ns; delay <= search.max_ns; delay += search.step_ns) {
     double mean_r = 0;
+    // The times t_j + ΔT rise with j: a cursor into the robot series replaces a bisection per
+    // point (the same interpolation as interpolateSeries, in a fifth of the time).
+    std::size_t k = 0;
     for (std::size_t j = 0; j < ts.size(); ++j) {
-      interpolateSeries(robot, ts[j] + delay, yr[j]);
+      const Nanoseconds t = ts[j] + delay;
+      while (k + 1 < robot.size() && robot[k + 1].t_ns <= t) ++k;
+      if (k + 1 < robot.size()) {
+        const TimedValue& a = robot[k];
+        const TimedValue& b = robot[k + 1];
+        const double w = static_cast<double>(t - a.t_ns) / static_cast<double>(b.t_ns - a.t_ns);
+        yr[j] = (1.0 - w) * a.value + w * b.value;
+      } else {
+        yr[j] = robot[k].value;  // t is the last sample's time (the window ends there at most)
+      }
       mean_r += yr[j];
     }
     mean_r /= static_cast<double>(ts.size());
@@ -85,16 +132,26 @@ Result<DelayEstimate> estimateDelay(std::span<const TimedValue> robot, std::span
                          nsToMilliseconds(search.min_ns), nsToMilliseconds(search.max_ns),
                          nsToMilliseconds(search.step_ns), out.mse.size());
   }
-  const auto best = std::min_element(out.mse.begin(), out.mse.end(),
-                                     [](const auto& a, const auto& b) { return a.second < b.second; });
-  const std::ptrdiff_t m = best - out.mse.begin();
-  out.grid_delay_ns = best->first;
-  out.mse_min = best->second;
+  const auto [lowest, highest] = std::minmax_element(out.mse.begin(), out.mse.end(),
+                                                     [](const auto& a, const auto& b) { return a.second < b.second; });
+  const std::ptrdiff_t m = lowest - out.mse.begin();
+  out.grid_delay_ns = lowest->first;
+  out.mse_min = lowest->second;
+  out.mse_depth = highest->second - lowest->second;
+  // Does a minimum stand out of the noise at all? (Before the edge test: a search over noise
+  // alone has its smallest value anywhere, often on an edge, and "widen the range" would mislead.)
+  if (!(out.mse_depth > search.min_depth_to_noise * out.mse_min)) {
+    return Error::format(ErrorKind::kInconclusive,
+                         "the signal is below the noise, or the series do not belong together: the MSE rises by "
+                         "only {:.3g} over the search against {:.3g} at its minimum (it must rise by {:g} times that)",
+                         out.mse_depth, out.mse_min, search.min_depth_to_noise);
+  }
   if (m < 2 || m + 2 >= static_cast<std::ptrdiff_t>(out.mse.size())) {
     return Error::format(ErrorKind::kNotFound,
                          "the smallest MSE lies at the edge of the search, ΔT = {:.2f} ms; widen the range [{:.1f}, "
                          "{:.1f}] ms",
-                         nsToMilliseconds(best->first), nsToMilliseconds(search.min_ns), nsToMilliseconds(search.max_ns));
+                         nsToMilliseconds(lowest->first), nsToMilliseconds(search.min_ns),
+                         nsToMilliseconds(search.max_ns));
   }
   // Least-squares parabola MSE ≈ c0 + c1 x + c2 x² through the five values around the minimum,
   // x in grid steps from it.
@@ -105,8 +162,25 @@ Result<DelayEstimate> estimateDelay(std::span<const TimedValue> robot, std::span
     b[i + 2] = out.mse[static_cast<std::size_t>(m + i)].second;
   }
   const Eigen::Vector3d c = a.householderQr().solve(b);
-  const double x = c[2] > 0.0 ? std::clamp(-c[1] / (2.0 * c[2]), -2.0, 2.0) : 0.0;
-  out.delay_ns = best->first + static_cast<Nanoseconds>(std::llround(x * static_cast<double>(search.step_ns)));
+  const double step_ms = nsToMilliseconds(search.step_ns);
+  out.mse_curvature_per_ms2 = c[2] / (step_ms * step_ms);
+  if (!(out.mse_curvature_per_ms2 > 0.0)) {
+    return Error::format(ErrorKind::kInconclusive,
+                         "the MSE has no minimum at ΔT = {:.2f} ms: its curvature there is {:.3g} per ms², not positive",
+                         nsToMilliseconds(lowest->first), out.mse_curvature_per_ms2);
+  }
+  const double standard_error_ms =
+      std::sqrt(1.5 * out.mse_min / (static_cast<double>(out.values) * out.mse_curvature_per_ms2));
+  out.standard_error_ns = millisecondsToNs(std::min(standard_error_ms, 1e9));
+  if (out.standard_error_ns > search.max_standard_error_ns) {
+    return Error::format(ErrorKind::kInconclusive,
+                         "ΔT is not determined: its standard error would be {:.3f} ms (noise {:.3g} RMS, MSE curvature "
+                         "{:.3g} per ms², {} values), more than the {:.3f} ms allowed",
+                         standard_error_ms, std::sqrt(out.mse_min), out.mse_curvature_per_ms2, out.values,
+                         nsToMilliseconds(search.max_standard_error_ns));
+  }
+  const double x = std::clamp(-c[1] / (2.0 * c[2]), -2.0, 2.0);
+  out.delay_ns = lowest->first + static_cast<Nanoseconds>(std::llround(x * static_cast<double>(search.step_ns)));
   return out;
 }
 

@@ -51,6 +51,21 @@ Result<SineExperimentRecord> runSineExperiment(IRobot& robot, ISensor& sensor, I
                          "axis ({}, {}, {}) is not y",
                          settings.move.axis.x(), settings.move.axis.y(), settings.move.axis.z());
   }
+  // The duration in seconds before any integer: 3 periods at 1e-10 Hz would overflow the
+  // nanoseconds. A bound on it bounds the record (and the work of planning and analysing it).
+  const double duration_s = static_cast<double>(settings.move.periods) / settings.move.frequency_hz;
+  if (!(duration_s <= kMaxSineExperimentS)) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "the sine experiment of {} periods at {:g} Hz would take {:.3g} s; at most {:g} s is allowed",
+                         settings.move.periods, settings.move.frequency_hz, duration_s, kMaxSineExperimentS);
+  }
+  if (!(settings.trigger_rate_hz > 0.0 && settings.trigger_rate_hz <= 10'000.0) || settings.drain_period_ns <= 0 ||
+      settings.drain_period_ns > 1'000'000'000) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "the sine experiment triggers at {:g} Hz (give (0, 10000] Hz) and drains every {:.1f} ms "
+                         "(give (0, 1000] ms)",
+                         settings.trigger_rate_hz, nsToMilliseconds(settings.drain_period_ns));
+  }
   SineExperimentRecord record;
   const Result<Pose> start = robot.here(sensor_tool, Frame{});
   if (!start.ok()) return start.error();
@@ -82,7 +97,7 @@ Result<SineExperimentRecord> runSineExperiment(IRobot& robot, ISensor& sensor, I
   if (const Status s = robot.oscillate(sensor_tool, Frame{}, settings.move); !s) return finish(s);
   // The oscillation takes periods / frequency; a robot still moving after twice that and a second
   // more has gone wrong.
-  const Nanoseconds duration_ns = millisecondsToNs(1000.0 * settings.move.periods / settings.move.frequency_hz);
+  const Nanoseconds duration_ns = millisecondsToNs(1000.0 * duration_s);
   const Nanoseconds deadline_ns = clock.now() + 2 * duration_ns + 1'000'000'000;
   for (;;) {
     if (const Status s = clock.sleepFor(settings.drain_period_ns); !s) return finish(s);
@@ -115,7 +130,7 @@ Result<SineExperimentAnalysis> analyseSineExperiment(const SineExperimentRecord&
                                                      const Tool& sensor_tool, const LaserLineSensorSpec& sensor,
                                                      const SineExperimentSettings& settings) {
   if (record.joints.size() < 4 || record.results.size() < 4) {
-    return Error::format(ErrorKind::kInvalidArgument,
+    return Error::format(ErrorKind::kInconclusive,
                          "the sine experiment recorded {} joint samples and {} sensor results; too few to analyse",
                          record.joints.size(), record.results.size());
   }
@@ -177,7 +192,7 @@ Result<SineExperimentAnalysis> analyseSineExperiment(const SineExperimentRecord&
   out.placed = placed.size();
   out.dropped = sync->droppedTotal() + sync->waiting();
   for (std::size_t i = 0; i < kSyncDropReasonCount; ++i) out.dropped_by_reason[i] = sync->droppedCount(static_cast<SyncDropReason>(i));
-  if (placed.empty()) return Error(ErrorKind::kInvalidArgument, "no sensor result could be synchronised");
+  if (placed.empty()) return Error(ErrorKind::kInconclusive, "no sensor result could be synchronised");
   double mean = 0;
   for (const SeamObservation& o : placed) mean += (T_S0_B * o.T_F_G).position().dot(axis);
   mean /= static_cast<double>(placed.size());

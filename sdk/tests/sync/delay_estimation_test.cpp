@@ -1,4 +1,6 @@
-// delay_estimation_test.cpp — ΔT from the sine experiment's two series (rlw/sync/delay_estimation.hpp).
+// delay_estimation_test.cpp — ΔT from the sine experiment's two series, and how sure it is
+// (rlw/sync/delay_estimation.hpp): the standard error against the spread over seeds, the refusals
+// (signal below the noise, too few results, less sure than asked) and the bounds of the work.
 #include <cmath>
 #include <vector>
 
@@ -60,6 +62,89 @@ TEST(DelayEstimation, RefusesBadInputsAndAnEdgeMinimum) {
   DelaySearch bad;
   bad.step_ns = 0;
   EXPECT_EQ(estimateDelay(s.robot, s.sensor, bad).error().kind(), ErrorKind::kInvalidArgument);
+}
+
+TEST(DelayEstimation, SaysHowSureItIsAndTheStandardErrorMatchesTheSpread) {
+  // Table 3.1 noise and 0.6 ms of jitter, 20 seeds: the standard error the estimate reports is the
+  // spread of its error (measured: 0.0172 against 0.0189 ms), within what 20 values
+  // can tell (their spread is itself uncertain by some 16 %).
+  constexpr int kSeeds = 20;
+  std::vector<double> errors_ms;
+  double se_sum_ms = 0.0;
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+    const Series s = sine(4'600'000, 0.010, 600'000, seed);
+    const Result<DelayEstimate> e = estimateDelay(s.robot, s.sensor);
+    ASSERT_TRUE(e.ok()) << e.error().describe();
+    errors_ms.push_back(nsToMilliseconds(e->delay_ns) - 4.9);
+    se_sum_ms += nsToMilliseconds(e->standard_error_ns);
+    EXPECT_GT(e->depthToNoise(), 100.0);
+    EXPECT_GT(e->mse_curvature_per_ms2, 0.0);
+    EXPECT_EQ(e->values, 780U);
+  }
+  double mean = 0.0;
+  for (const double x : errors_ms) mean += x / kSeeds;
+  double var = 0.0;
+  for (const double x : errors_ms) var += (x - mean) * (x - mean) / (kSeeds - 1);
+  const double spread_ms = std::sqrt(var);
+  const double se_ms = se_sum_ms / kSeeds;
+  EXPECT_GT(se_ms, 0.65 * spread_ms) << "spread " << spread_ms << " ms, se " << se_ms;
+  EXPECT_LT(se_ms, 1.5 * spread_ms) << "spread " << spread_ms << " ms, se " << se_ms;
+  // Noiseless, the estimate is as sure as the interpolation lets it be.
+  const Series exact = sine(4'900'000, 0.0, 0, 1);
+  const Result<DelayEstimate> e = estimateDelay(exact.robot, exact.sensor);
+  ASSERT_TRUE(e.ok());
+  EXPECT_LT(e->standard_error_ns, 10'000);  // 10 µs
+}
+
+TEST(DelayEstimation, RefusesASignalBelowTheNoise) {
+  // A 1 µm sine under 10 µm of noise: no minimum stands out; before, it returned a number.
+  Series s = sine(4'900'000, 0.010, 0, 4);
+  for (TimedValue& v : s.robot) v.value *= 0.0005;
+  Random rng(5);
+  for (TimedValue& v : s.sensor) v.value = 0.0005 * v.value + rng.symmetric(0.010);
+  const Result<DelayEstimate> e = estimateDelay(s.robot, s.sensor);
+  ASSERT_FALSE(e.ok());
+  EXPECT_EQ(e.error().kind(), ErrorKind::kInconclusive);
+  EXPECT_EQ(e.error().message().rfind("the signal is below the noise", 0), 0U) << e.error().message();
+}
+
+TEST(DelayEstimation, RefusesTooFewResults) {
+  const Series s = sine(4'900'000, 0.0, 0, 6);
+  std::vector<TimedValue> few;
+  for (std::size_t i = 0; i < s.sensor.size(); i += 30) few.push_back(s.sensor[i]);  // 27 of 780
+  const Result<DelayEstimate> e = estimateDelay(s.robot, few);
+  ASSERT_FALSE(e.ok());
+  EXPECT_EQ(e.error().kind(), ErrorKind::kInconclusive);
+  EXPECT_EQ(e.error().message().rfind("too few results to estimate ΔT: 26 sensor values", 0), 0U)
+      << e.error().message();
+}
+
+TEST(DelayEstimation, RefusesAnEstimateLessSureThanAsked) {
+  const Series s = sine(4'600'000, 0.010, 600'000, 7);
+  DelaySearch strict;
+  strict.max_standard_error_ns = 1'000;  // 1 µs: no real estimate is that sure
+  const Result<DelayEstimate> e = estimateDelay(s.robot, s.sensor, strict);
+  ASSERT_FALSE(e.ok());
+  EXPECT_EQ(e.error().kind(), ErrorKind::kInconclusive);
+  EXPECT_EQ(e.error().message().rfind("ΔT is not determined: its standard error would be 0.0", 0), 0U)
+      << e.error().message();
+  DelaySearch deep;
+  deep.min_depth_to_noise = 1e9;
+  EXPECT_EQ(estimateDelay(s.robot, s.sensor, deep).error().kind(), ErrorKind::kInconclusive);
+}
+
+TEST(DelayEstimation, BoundsItsWork) {
+  const Series s = sine(4'900'000, 0.0, 0, 8);
+  DelaySearch fine;
+  fine.max_ns = 1'000'000'000;
+  fine.step_ns = 1;  // 10^9 values of ΔT
+  EXPECT_EQ(fine.validate().error().kind(), ErrorKind::kInvalidArgument);
+  DelaySearch dense;
+  dense.resample_ns = 1;  // 4 s every nanosecond, times 101 values of ΔT
+  const Result<DelayEstimate> e = estimateDelay(s.robot, s.sensor, dense);
+  ASSERT_FALSE(e.ok());
+  EXPECT_EQ(e.error().kind(), ErrorKind::kInvalidArgument);
+  EXPECT_NE(e.error().message().find("comparisons allowed"), std::string_view::npos) << e.error().message();
 }
 
 TEST(InterpolateSeries, IsLinearBetweenSamplesAndFalseOutside) {

@@ -28,6 +28,10 @@
 
 namespace rlw {
 
+/// The longest sine experiment, seconds: 10 minutes bound the record (150 000 joint samples and
+/// 120 000 sensor results at 250 and 200 Hz) and the work of planning and analysing it.
+inline constexpr double kMaxSineExperimentS = 600.0;
+
 struct SineExperimentSettings {
   OscillationMove move;                 ///< along the sensor's y axis: 2 mm, 1.5 Hz by default
   double trigger_rate_hz = 200.0;       ///< the Falldorf's frame rate
@@ -44,8 +48,9 @@ struct SineExperimentRecord {
 };
 
 /// Runs the experiment from the robot's current pose. The sensor tool must be at rest, aligned
-/// with a straight seam in its field of view. Errors: kInvalidArgument for a bad move or one not
-/// along the sensor's y axis; those of the calls it makes (power off, unsupported oscillation, a
+/// with a straight seam in its field of view. Errors: kInvalidArgument for a bad move, one not
+/// along the sensor's y axis, one longer than kMaxSineExperimentS, or a trigger rate outside
+/// (0, 10000] Hz; those of the calls it makes (power off, unsupported oscillation, a
 /// sensor already started, …); the robot's last_error, or kRefused, when the sine motion stops
 /// short; kTimeout when it is still running after twice its duration and a second. The trigger
 /// schedule is switched off and the sensor stopped on every path.
@@ -63,8 +68,9 @@ struct SineExperimentAnalysis {
   std::vector<TimedValue> residual_um;  ///< per placed result, at its t_S
 };
 
-/// Analyses a record: delay estimation, then synchronisation with the estimate. kInvalidArgument
-/// when there is too little data; the errors of estimateDelay.
+/// Analyses a record: delay estimation, then synchronisation with the estimate. kInconclusive
+/// when there is too little data (fewer than 4 joint samples or results, no result placed); the
+/// errors of estimateDelay (kInconclusive when the delay is not sure enough).
 Result<SineExperimentAnalysis> analyseSineExperiment(const SineExperimentRecord& record, const RobotSpec& robot,
                                                      const Tool& sensor_tool, const LaserLineSensorSpec& sensor,
                                                      const SineExperimentSettings& settings);
