@@ -140,8 +140,8 @@ const Command kConformanceCommand = {
     "writes JUnit XML to --junit FILE. Exit code 0 when every check passed or was skipped, 1 when\n"
     "one failed or a file could not be written, 2 for an unknown robot, sensor or profile, a cell\n"
     "profile without --sensor, or a --sensor no chosen profile uses. Files are written whole or not at\n"
-    "all (a temporary file beside them, renamed when complete). Robot.Motion takes about 1 s, Cell.Sync\n"
-    "about 1.5 s (release build).\n"
+    "all (a temporary file beside them, renamed when complete). Both profiles take about a second\n"
+    "(release build; some 10 s under the sanitizers).\n"
     "--list prints {\"robots\":[...],\"sensors\":[...],\"profiles\":[{\"name\",\"description\",\n"
     "\"needs_sensor\",\"checks\"}]}. Checks, figures and thresholds: docs/conformance.md.",
     conformance_command::kOptions,

@@ -84,7 +84,7 @@ const Command kSimSyncCommand = {
     "results carry their arrival time only; dT is then the (negative) offset from arrival to image,\n"
     "true_delay_ms its true mean, and the residual shows what running without triggers costs.\n"
     "Errors: a bad option exits 2; a sine the robot cannot follow, or an estimate not sure enough, exits\n"
-    "1. At most 30 s of the cell's time (3 periods at 0.1 Hz): about 2 s.",
+    "1. At most 30 s of the cell's time (3 periods at 0.1 Hz): 0.7 s in the release build.",
     sim_sync_command::kOptions,
     sim_sync_command::run};
 

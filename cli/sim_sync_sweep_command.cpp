@@ -200,7 +200,8 @@ const Command kSimSyncSweepCommand = {
     "above (thesis fig. 6.14 shows it rising), noisy at low frequency. Progress, one line per\n"
     "frequency, goes to standard error. --svg writes the delays against the frequency (log scale)\n"
     "with the true delay and the true delay plus the link shift. docs/sync.md. Each frequency takes\n"
-    "up to 30 s of the cell's time (0.1 Hz; about 1.5 s here); the default sweep about 4 s.",
+    "up to 30 s of the cell's time (0.1 Hz: 0.3 s in the release build, 16 of them 4.3 s); the default\n"
+    "sweep 0.7 s (about 4 s under the sanitizers).",
     sim_sync_sweep_command::kOptions,
     sim_sync_sweep_command::run};
 

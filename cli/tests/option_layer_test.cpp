@@ -262,17 +262,8 @@ class FullBuffer : public std::streambuf {
 };
 
 Outcome runWithFullOutput(const std::vector<std::string>& args, const std::string& input = "") {
-  std::istringstream in(input);
   FullBuffer full;
-  std::ostream out(&full);
-  std::ostringstream err;
-  Io io{in, out, err};
-  std::vector<const char*> argv = {"rlw"};
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  Outcome o;
-  o.code = run(static_cast<int>(argv.size()), argv.data(), io);
-  o.err = err.str();
-  return o;
+  return runRlw(args, input, &full);
 }
 
 TEST(Tool, AFailedStandardOutputExitsOneAndSaysSo) {

@@ -22,16 +22,20 @@ struct Outcome {
   std::string err;
 };
 
-inline Outcome runRlw(const std::vector<std::string>& args, const std::string& input = "") {
+/// Runs `rlw args` in-process with `input` on standard input; standard output goes to `out_buffer`
+/// when given (a failing one stands for a full disk) and is then not captured.
+inline Outcome runRlw(const std::vector<std::string>& args, const std::string& input = "",
+                      std::streambuf* out_buffer = nullptr) {
   std::istringstream in(input);
-  std::ostringstream out;
+  std::ostringstream captured;
+  std::ostream redirected(out_buffer);
   std::ostringstream err;
-  Io io{in, out, err};
+  Io io{in, out_buffer != nullptr ? redirected : captured, err};
   std::vector<const char*> argv = {"rlw"};
   for (const std::string& a : args) argv.push_back(a.c_str());
   Outcome o;
   o.code = run(static_cast<int>(argv.size()), argv.data(), io);
-  o.out = out.str();
+  o.out = captured.str();
   o.err = err.str();
   return o;
 }

@@ -119,6 +119,10 @@ std::string firstLine(std::string_view message) {
 }
 
 Error notASeamFile(std::string_view json, std::string_view parser_message) {
+  if (const std::size_t bad = firstInvalidUtf8(json); bad != std::string_view::npos) {
+    return Error::format(ErrorKind::kParse, "the seam file is not UTF-8 text: byte {} is {}; JSON is UTF-8", bad,
+                         printableText(json.substr(bad, 1)));
+  }
   Value root;
   const auto status =
       google::protobuf::util::JsonStringToMessage(google::protobuf::StringPiece(json.data(), json.size()), &root);

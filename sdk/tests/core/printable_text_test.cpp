@@ -41,5 +41,12 @@ TEST(PrintableText, EscapesEveryByteOfAnInvalidSequence) {
   EXPECT_EQ(escaped.find('\n'), std::string::npos);
 }
 
+TEST(PrintableText, FindsTheFirstByteThatIsNotUtf8) {
+  EXPECT_EQ(firstInvalidUtf8("ΔT\n\x01 ok"), std::string_view::npos);  // control characters are UTF-8
+  EXPECT_EQ(firstInvalidUtf8("ab\xff"), 2U);
+  EXPECT_EQ(firstInvalidUtf8("Δ\xCE"), 2U);
+  EXPECT_EQ(firstInvalidUtf8("\xED\xA0\x80"), 0U);
+}
+
 }  // namespace
 }  // namespace rlw

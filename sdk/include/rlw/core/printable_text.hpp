@@ -5,6 +5,7 @@
 // error is one line of valid UTF-8 whatever it quotes.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -16,6 +17,10 @@ namespace rlw {
 /// (overlong forms, surrogates, beyond U+10FFFF, a truncated sequence) as \xNN, one per byte.
 /// Valid printable UTF-8 ("ΔT", "±", "µm") is kept as it is.
 std::string printableText(std::string_view text);
+
+/// The offset of the first byte that is not part of a valid UTF-8 sequence (control characters
+/// are valid UTF-8), or std::string_view::npos when `text` is valid UTF-8 throughout.
+std::size_t firstInvalidUtf8(std::string_view text) noexcept;
 
 /// Whether printableText(text) would return `text` unchanged.
 bool isPrintableText(std::string_view text) noexcept;
