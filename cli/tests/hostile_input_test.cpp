@@ -409,7 +409,9 @@ TEST(HostileConformance, ConflictsAndEmptyNamesAreUsageErrors) {
 TEST(HostileConformance, ACertificateThatCannotBeWrittenIsAFailureNamingTheFile) {
   // Once: --json and --junit on /dev/full exited 0 and the certificate was lost without a word.
   for (const char* option : {"--json", "--junit"}) {
-    const Outcome o = runRlw({"conformance", "--robot", "emulator", "--profile", "Robot.Motion", option, "/dev/full"});
+    // Cell.Sync: the shorter profile (the write is the point).
+    const Outcome o = runRlw(
+        {"conformance", "--robot", "emulator", "--sensor", "emulator", "--profile", "Cell.Sync", option, "/dev/full"});
     expectFailure(o, std::string("rlw conformance: io: ") + option + " '/dev/full': cannot write it: No space left on device",
                   option);
     EXPECT_TRUE(isCharacterDevice("/dev/full"));  // written in place: never renamed over
@@ -429,7 +431,7 @@ TEST(HostileProcess, AFullStandardOutputIsAFailureForEveryCommand) {
       {"sim", "motion", "--scenario", "line"},
       {"sim", "sync"},
       {"sim", "sync-sweep", "--frequencies-hz", "1.5"},
-      {"conformance", "--robot", "emulator", "--profile", "Robot.Motion"},
+      {"conformance", "--robot", "emulator", "--sensor", "emulator", "--profile", "Cell.Sync"},
       {"--version"},
   };
   for (const std::vector<std::string>& args : runs) {
