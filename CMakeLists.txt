@@ -34,7 +34,7 @@ find_package(OpenSSL REQUIRED)  # TLS of the wire protocol (rlw::remote)
 # GoogleTest is not only for the tests: the conformance suites are googletest tests compiled into
 # rlw::conformance, which the `rlw` tool runs.
 find_package(GTest REQUIRED)
-if(RLW_BUILD_TESTS)
+if(RLW_BUILD_TESTS OR RLW_FUZZ)
   enable_testing()
 endif()
 if(RLW_BUILD_BENCHMARKS)

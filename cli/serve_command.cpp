@@ -17,94 +17,102 @@ namespace serve_command {
 
 constexpr std::string_view kWords = "serve";
 
-constexpr OptionSpec kOptions[] = {
-    {"cell", true, "the cell to serve: emulator (the only one; required)"},
-    {"robot-port", true, "the robot controller's port (default 4000; 0: any free port, logged)"},
-    {"sensor-port", true, "the sensor's port (default 2000; 0: any free port, logged)"},
-    {"listen", true, "the address to listen on (default 127.0.0.1; any other needs --token-file)"},
-    {"time", true, "lockstep (the cell advances when its owner sleeps) or realtime (default)"},
-    {"token-file", true, "a file holding the token clients must send (at least 16 bytes)"},
-    {"tls-cert", true, "TLS on both ports: the server's certificate chain (PEM); needs --tls-key"},
-    {"tls-key", true, "the TLS private key (PEM)"},
-    {"heartbeat-ms", true, "close a connection silent for longer, ms (default 5000)"},
-    {"arm", true, "the emulated arm: rx90 (default) or rx130"},
-    {"seed", true, "seed of the emulated cell (default 1)"},
-    {"trigger-udp", true, "also send every trigger as a UDP datagram to HOST:PORT (thesis 6.5.1)"},
-    {"record-dir", true, "write every connection's received bytes to DIR/connection-N.bin (fuzzing seeds)"},
-};
-
-Result<std::uint16_t> port(const Arguments& args, std::string_view name, std::uint16_t fallback) {
-  const Result<std::uint64_t> value = args.unsignedInteger(name, fallback);
-  if (!value.ok()) return value.error();
-  if (*value > 65535) {
-    return Error::format(ErrorKind::kInvalidArgument, "--{} {}: give a port from 0 to 65535", name, *value);
-  }
-  return static_cast<std::uint16_t>(*value);
+Status checkCell(std::string_view name) {
+  if (name == "emulator") return {};
+  return Error::format(ErrorKind::kInvalidArgument, "unknown cell '{}': the cell to serve is emulator", name);
 }
 
-int run(const Arguments& args, Io& io) {
-  const std::string cell = args.value("cell").value_or("");
-  if (cell != "emulator") {
-    return reportError(io, kWords,
-                       Error::format(ErrorKind::kInvalidArgument, "--cell '{}': the cell to serve is emulator", cell),
-                       true);
+Status checkTime(std::string_view name) {
+  if (name == "lockstep" || name == "realtime") return {};
+  return Error::format(ErrorKind::kInvalidArgument, "unknown time mode '{}': give lockstep or realtime", name);
+}
+
+Status checkListen(std::string_view host) {
+  if (host.empty() || host.size() > 253 || host.find_first_of(" \t/:@") != std::string_view::npos) {
+    // An IPv6 literal is not accepted here: the servers' addresses are IPv4 or names.
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "--listen '{}': give an IPv4 address or a host name (127.0.0.1, 0.0.0.0, cell-pc)", host);
   }
-  const Result<std::uint16_t> robot_port = port(args, "robot-port", remote::kDefaultRobotPort);
-  if (!robot_port.ok()) return reportError(io, kWords, robot_port.error(), true);
-  const Result<std::uint16_t> sensor_port = port(args, "sensor-port", remote::kDefaultSensorPort);
-  if (!sensor_port.ok()) return reportError(io, kWords, sensor_port.error(), true);
-  if (*robot_port != 0 && *robot_port == *sensor_port) {
-    return reportError(io, kWords,
-                       Error::format(ErrorKind::kInvalidArgument, "--robot-port and --sensor-port are both {}: give two",
-                                     *robot_port),
-                       true);
+  return {};
+}
+
+constexpr OptionSpec kOptions[] = {
+    OptionSpec::text("cell", "the cell to serve: emulator (the only one)", checkCell).mandatory(),
+    OptionSpec::integer("robot-port", "the robot controller's port (0: any free port, logged)", 65535)
+        .byDefault("4000"),
+    OptionSpec::integer("sensor-port", "the sensor's port (0: any free port, logged)", 65535).byDefault("2000"),
+    OptionSpec::text("listen", "the address to listen on (any other than loopback needs --token-file)", checkListen)
+        .byDefault("127.0.0.1"),
+    OptionSpec::text("time", "lockstep (the cell advances when its owner sleeps) or realtime", checkTime)
+        .byDefault("realtime"),
+    OptionSpec::inputFile("token-file", "a file holding the token clients must send (one line, at least 16 bytes)"),
+    OptionSpec::inputFile("tls-cert", "TLS on both ports: the server's certificate chain (PEM); needs --tls-key"),
+    OptionSpec::inputFile("tls-key", "the TLS private key (PEM)"),
+    OptionSpec::number("heartbeat-ms", "close a connection silent for longer")
+        .within(Range::closed(10, 3'600'000), "ms",
+                "longer than a few cycles of 4 ms, and an owner silent for an hour is gone")
+        .byDefault("5000"),
+    OptionSpec::text("arm", "the emulated arm: rx90 or rx130", checkWith<&RobotSpec::fromName>).byDefault("rx90"),
+    OptionSpec::seed("seed of the emulated cell"),
+    OptionSpec::text("trigger-udp", "also send every trigger as a UDP datagram to HOST:PORT (thesis 6.5.1)"),
+    OptionSpec::text("record-dir", "write every connection's received bytes to DIR/connection-N.bin (fuzzing seeds)"),
+};
+
+// What the server refuses in what it was given (listening beyond loopback without a token, a
+// certificate that does not load) is the command line's; a port that cannot be opened is not.
+int failure(Io& io, const Error& error) {
+  return error.kind() == ErrorKind::kInvalidArgument ? reportUsageError(io, kWords, error)
+                                                      : reportError(io, kWords, error);
+}
+
+constexpr OptionRule kRules[] = {
+    {OptionRule::Kind::kNeeds, "tls-cert", "tls-key"},
+    {OptionRule::Kind::kNeeds, "tls-key", "tls-cert"},
+};
+
+int run(const Arguments& args, Io& io) {
+  const auto robot_port = static_cast<std::uint16_t>(args.integer("robot-port"));
+  const auto sensor_port = static_cast<std::uint16_t>(args.integer("sensor-port"));
+  if (robot_port != 0 && robot_port == sensor_port) {
+    return reportUsageError(
+        io, kWords,
+        Error::format(ErrorKind::kInvalidArgument, "--robot-port and --sensor-port are both {}: give two", robot_port));
   }
   remote::ServerOptions options;
-  const std::string time = args.value("time").value_or("realtime");
-  if (time == "lockstep") {
-    options.time_mode = remote::TimeMode::kLockstep;
-  } else if (time != "realtime") {
-    return reportError(
-        io, kWords, Error::format(ErrorKind::kInvalidArgument, "--time '{}': give lockstep or realtime", time), true);
-  }
+  const std::string time = *args.value("time");
+  if (time == "lockstep") options.time_mode = remote::TimeMode::kLockstep;
   if (const auto file = args.value("token-file")) {
     const Result<std::string> token = remote::readTokenFile(*file);
-    if (!token.ok()) return reportError(io, kWords, token.error(), token.error().kind() == ErrorKind::kInvalidArgument);
+    if (!token.ok()) {
+      return token.error().kind() == ErrorKind::kInvalidArgument ? reportUsageError(io, kWords, token.error())
+                                                                  : reportError(io, kWords, token.error());
+    }
     options.token = *token;
   }
   options.tls_certificate_file = args.value("tls-cert").value_or("");
   options.tls_private_key_file = args.value("tls-key").value_or("");
-  const Result<std::uint64_t> heartbeat = args.unsignedInteger("heartbeat-ms", 5000);
-  if (!heartbeat.ok()) return reportError(io, kWords, heartbeat.error(), true);
-  if (*heartbeat < 10 || *heartbeat > 3'600'000) {
-    return reportError(io, kWords,
-                       Error::format(ErrorKind::kInvalidArgument, "--heartbeat-ms {}: give 10 to 3600000 ms", *heartbeat),
-                       true);
-  }
-  options.heartbeat_timeout = std::chrono::milliseconds(*heartbeat);
+  options.heartbeat_timeout = std::chrono::milliseconds(static_cast<std::int64_t>(args.number("heartbeat-ms")));
   options.trigger_destination = args.value("trigger-udp").value_or("");
   options.record_directory = args.value("record-dir").value_or("");
   options.stop_on_signals = true;
   options.log = [&io](std::string_view line) { io.err << "rlw serve: " << line << std::endl; };
 
   EmulatedCellConfig config = EmulatedCellConfig::defaults();
-  const Result<RobotSpec> arm = RobotSpec::fromName(args.value("arm").value_or("rx90"));
-  if (!arm.ok()) return reportError(io, kWords, arm.error(), true);
+  const Result<RobotSpec> arm = RobotSpec::fromName(*args.value("arm"));
+  if (!arm.ok()) return reportUsageError(io, kWords, arm.error());
   config.robot = *arm;
-  const Result<std::uint64_t> seed = args.unsignedInteger("seed", 1);
-  if (!seed.ok()) return reportError(io, kWords, seed.error(), true);
-  config.seed = *seed;
+  config.seed = args.integer("seed");
   config.time_scale = options.time_mode == remote::TimeMode::kLockstep ? 0.0 : 1.0;
   Result<std::unique_ptr<EmulatedServedCell>> served = EmulatedServedCell::create(config);
-  if (!served.ok()) return reportError(io, kWords, served.error());
+  if (!served.ok()) return failure(io, served.error());
 
   Result<std::unique_ptr<remote::Server>> server = remote::Server::create(**served, options);
-  if (!server.ok()) return reportError(io, kWords, server.error());
-  const std::string host = args.value("listen").value_or("127.0.0.1");
-  const Result<std::uint16_t> robot = (*server)->listen({host, *robot_port, remote::Services::robotPort()});
-  if (!robot.ok()) return reportError(io, kWords, robot.error());
-  const Result<std::uint16_t> sensor = (*server)->listen({host, *sensor_port, remote::Services::sensorPort()});
-  if (!sensor.ok()) return reportError(io, kWords, sensor.error());
+  if (!server.ok()) return failure(io, server.error());
+  const std::string host = *args.value("listen");
+  const Result<std::uint16_t> robot = (*server)->listen({host, robot_port, remote::Services::robotPort()});
+  if (!robot.ok()) return failure(io, robot.error());
+  const Result<std::uint16_t> sensor = (*server)->listen({host, sensor_port, remote::Services::sensorPort()});
+  if (!sensor.ok()) return failure(io, sensor.error());
   io.err << "rlw serve: serving the emulated " << config.robot.name << " (" << time << ") on robot port " << *robot
          << " and sensor port " << *sensor << std::endl;
   (*server)->run();
@@ -122,8 +130,7 @@ int run(const Arguments& args, Io& io) {
   w.key("stream_entries_dropped").value(stats.stream_entries_dropped);
   w.key("cpu_s").value(nsToSeconds(stats.cpu_time_ns));
   w.endObject();
-  io.out << w.str() << '\n';
-  return kExitOk;
+  return printLine(io, w.str()) ? kExitOk : kExitFailed;
 }
 
 }  // namespace serve_command
@@ -146,6 +153,7 @@ const Command kServeCommand = {
     "\"stream_entries_dropped\",\"cpu_s\"} is printed on standard output. Exit code 2 for a wrong\n"
     "command line, 1 when a port cannot be opened.",
     serve_command::kOptions,
-    serve_command::run};
+    serve_command::run,
+    serve_command::kRules};
 
 }  // namespace rlw::cli

@@ -14,55 +14,46 @@ namespace sim_sync_command {
 constexpr std::string_view kWords = "sim sync";
 
 constexpr OptionSpec kOptions[] = {
-    {"delay-ms", true, "the sensor's mean delay from trigger to image, ms (default 4.9)"},
-    {"jitter-ms", true,
-     "its peak-to-peak jitter, ms: the jitter sources scaled, the mean kept (default 0.6)"},
-    {"freq-hz", true, "the sine's frequency, Hz (default 1.5)"},
-    {"amplitude-mm", true, "the sine's amplitude along y_S, mm (default 2)"},
-    {"loss", true, "the fraction of result packets lost, in [0, 1) (default 0)"},
-    {"seed", true, "seed of the emulated cell (default 1)"},
-    {"free-running", false, "the sensor runs free; results are stamped with their arrival time"},
-    {"json", false, "JSON output (the only form; accepted for scripts)"},
+    kDelayOption,
+    kJitterOption,
+    OptionSpec::number("freq-hz", "the sine's frequency")
+        .within(kSineFrequencyRange, "Hz", kSineFrequencyWhy)
+        .byDefault("1.5"),
+    OptionSpec::number("amplitude-mm", "the sine's amplitude along y_S")
+        .within(Range::closed(0.001, 7.0), "mm",
+                "from the encoders' resolution at the sensor (1 µrad at about 1 m) to half the 14 mm scan line")
+        .byDefault("2"),
+    kLossOption,
+    OptionSpec::seed("seed of the emulated cell"),
+    OptionSpec::flag("free-running", "the sensor runs free; results are stamped with their arrival time"),
+    OptionSpec::flag("json", "JSON output (the only form; accepted for scripts)"),
 };
 
 int run(const Arguments& args, Io& io) {
-  const Result<SyncCellOptions> options = syncCellOptions(args);
-  if (!options.ok()) return reportError(io, kWords, options.error(), true);
-  const Result<double> frequency = args.number("freq-hz", 1.5);
-  if (!frequency.ok()) return reportError(io, kWords, frequency.error(), true);
-  if (!(*frequency > 0.0 && *frequency <= 50.0)) {
-    return reportError(io, kWords,
-                       Error::format(ErrorKind::kInvalidArgument,
-                                     "--freq-hz {}: give a frequency in (0, 50] Hz", *frequency),
-                       true);
+  const SyncCellOptions options = syncCellOptions(args);
+  Result<SyncCell> cell = makeSyncCell(options);
+  if (!cell.ok()) {
+    // The timing is refused when --delay-ms and --jitter-ms do not go together: the command line.
+    return cell.error().kind() == ErrorKind::kInvalidArgument ? reportUsageError(io, kWords, cell.error())
+                                                              : reportError(io, kWords, cell.error());
   }
-  const Result<double> amplitude = args.number("amplitude-mm", 2.0);
-  if (!amplitude.ok()) return reportError(io, kWords, amplitude.error(), true);
-  if (!(*amplitude > 0.0 && *amplitude <= 7.0)) {
-    return reportError(
-        io, kWords,
-        Error::format(ErrorKind::kInvalidArgument,
-                      "--amplitude-mm {}: give an amplitude in (0, 7] mm (the scan line is 14 mm)",
-                      *amplitude),
-        true);
-  }
-  Result<SyncCell> cell = makeSyncCell(*options);
-  if (!cell.ok()) return reportError(io, kWords, cell.error());
   const SensorMode mode = args.has("free-running") ? SensorMode::kFreeRunning : SensorMode::kTriggered;
-  const Result<conformance::SyncRun> sync =
-      conformance::runSync(cell->under_test, syncExperimentSettings(*frequency, *amplitude, mode));
+  const Result<conformance::SyncRun> sync = conformance::runSync(
+      cell->under_test, syncExperimentSettings(args.number("freq-hz"), args.number("amplitude-mm"), mode));
   if (!sync.ok()) return reportError(io, kWords, sync.error());
   const SineExperimentAnalysis& a = sync->analysis;
   JsonWriter w;
   w.beginObject();
   w.key("true_delay_ms").value(trueDelayMs(*cell, *sync));
   w.key("estimated_delay_ms").value(outputMs(a.delay.delay_ns));
+  w.key("delay_standard_error_ms").value(outputMs(a.delay.standard_error_ns));
+  w.key("mse_depth_to_noise").value(a.delay.depthToNoise());
   w.key("residual_max_um").value(a.residual_max_um);
   w.key("residual_rms_um").value(a.residual_rms_um);
   w.key("results").value(static_cast<std::uint64_t>(a.results));
   w.key("dropped").value(static_cast<std::uint64_t>(a.dropped));
   w.endObject();
-  io.out << w.str() << '\n';
+  printLine(io, w.str());
   return kExitOk;
 }
 
@@ -79,8 +70,12 @@ const Command kSimSyncCommand = {
     "is the minimum of the MSE between the sensor's and the robot's displacement (eq. 6.28-6.29) on\n"
     "a 0.2 ms grid, refined by a parabola; the results are then synchronised with it (eq. 6.26-6.27,\n"
     "6.1), and the residual is the spread of the seam points across the seam (fig. 6.15). Prints\n"
-    "  {\"true_delay_ms\":..,\"estimated_delay_ms\":..,\"residual_max_um\":..,\"residual_rms_um\":..,\n"
-    "   \"results\":N,\"dropped\":N}\n"
+    "  {\"true_delay_ms\":..,\"estimated_delay_ms\":..,\"delay_standard_error_ms\":..,\"mse_depth_to_noise\":..,\n"
+    "   \"residual_max_um\":..,\"residual_rms_um\":..,\"results\":N,\"dropped\":N}\n"
+    "delay_standard_error_ms is how sure the estimate is, from the noise at the MSE minimum and its\n"
+    "curvature; mse_depth_to_noise how far the MSE rises over the search against its minimum. An\n"
+    "estimate below the stated confidence (fewer than 32 results, a depth below 1, a standard error\n"
+    "above 0.2 ms) is refused, exit 1, rather than printed (docs/sync.md).\n"
     "true_delay_ms is the emulated sensor's mean delay; results the sensor results received, dropped\n"
     "those not placed (off-sheet, skipped, unknown trigger). --delay-ms sets the mean delay through\n"
     "the fixed latency; --jitter-ms scales the network, poll and start jitter together to that\n"
@@ -88,7 +83,8 @@ const Command kSimSyncCommand = {
     "--free-running: the sensor acquires at its own 200 Hz and\n"
     "results carry their arrival time only; dT is then the (negative) offset from arrival to image,\n"
     "true_delay_ms its true mean, and the residual shows what running without triggers costs.\n"
-    "Errors: a bad option exits 2; a sine the robot cannot follow exits 1.",
+    "Errors: a bad option exits 2; a sine the robot cannot follow, or an estimate not sure enough, exits\n"
+    "1. At most 30 s of the cell's time (3 periods at 0.1 Hz): 0.7 s in the release build.",
     sim_sync_command::kOptions,
     sim_sync_command::run};
 

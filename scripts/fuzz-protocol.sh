@@ -16,9 +16,9 @@ corpus=fuzz/corpus/protocol
 compiler=${RLW_FUZZ_CXX:-clang++-14}
 
 configure_and_build() {
-  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$compiler" \
-    -DRLW_FUZZ=ON -DRLW_BUILD_TESTS=OFF -DRLW_BUILD_BENCHMARKS=OFF >/dev/null
-  cmake --build "$build" --target rlw_protocol_fuzz -j 2
+  # The preset `fuzz` (CMakePresets.json): the same build tree as `cmake --workflow --preset fuzz`.
+  cmake --preset fuzz -DCMAKE_CXX_COMPILER="$compiler" >/dev/null
+  cmake --build --preset fuzz
 }
 
 # The first byte of a seed is the harness's setting: 0 the robot's port, 2 the sensor's.

@@ -223,6 +223,15 @@ TEST(Serve, WrongCommandLinesAreUsageErrors) {
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--time", "sometimes"}).code, 2);
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--robot-port", "70000"}).code, 2);
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--robot-port", "4100", "--sensor-port", "4100"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--robot-port", "-1"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--sensor-port", "20x"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--arm", "kr16"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--listen", "127.0.0.1:4000"}).code, 2);
+  const Outcome heartbeat = runRlw({"serve", "--cell", "emulator", "--heartbeat-ms", "1"});
+  EXPECT_EQ(heartbeat.code, 2);
+  EXPECT_NE(heartbeat.err.find("[10, 3600000] ms"), std::string::npos) << heartbeat.err;
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--tls-cert", "/etc/hostname"}).code, 2);  // no --tls-key
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--token-file", "/nonexistent/token"}).code, 1);  // kIo
   const Outcome beyond = runRlw({"serve", "--cell", "emulator", "--listen", "0.0.0.0", "--robot-port", "0"});
   EXPECT_EQ(beyond.code, 2);
   EXPECT_NE(beyond.err.find("a token is needed"), std::string::npos) << beyond.err;

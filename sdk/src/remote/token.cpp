@@ -1,16 +1,16 @@
 // token.cpp — the token file and the constant-time comparison (rlw/remote/token.hpp).
 #include "rlw/remote/token.hpp"
 
-#include <fstream>
-#include <iterator>
+#include "rlw/core/input_limits.hpp"
+#include "rlw/io/text_io.hpp"
 
 namespace rlw::remote {
 
 Result<std::string> readTokenFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error::format(ErrorKind::kIo, "cannot read the token file '{}'", path);
-  std::string token((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return Error::format(ErrorKind::kIo, "cannot read the token file '{}'", path);
+  // A token is one line: the file is read no further than the longest line an input may have.
+  Result<std::string> read = readTextFile(path, kMaxInputLineBytes, "token file");
+  if (!read.ok()) return read.error();
+  std::string token = std::move(*read);
   while (!token.empty() && (token.back() == '\n' || token.back() == '\r')) token.pop_back();
   if (token.find_first_of("\r\n") != std::string::npos) {
     return Error::format(ErrorKind::kInvalidArgument, "the token file '{}' holds more than one line", path);

@@ -80,6 +80,7 @@ wire::ErrorKind toWire(ErrorKind kind) noexcept {
     case ErrorKind::kNotFound: return wire::ERROR_KIND_NOT_FOUND;
     case ErrorKind::kIo: return wire::ERROR_KIND_IO;
     case ErrorKind::kParse: return wire::ERROR_KIND_PARSE;
+    case ErrorKind::kInconclusive: return wire::ERROR_KIND_INCONCLUSIVE;
     case ErrorKind::kInternal: return wire::ERROR_KIND_INTERNAL;
   }
   return wire::ERROR_KIND_INTERNAL;
@@ -98,6 +99,7 @@ ErrorKind fromWire(wire::ErrorKind kind) noexcept {
     case wire::ERROR_KIND_NOT_FOUND: return ErrorKind::kNotFound;
     case wire::ERROR_KIND_IO: return ErrorKind::kIo;
     case wire::ERROR_KIND_PARSE: return ErrorKind::kParse;
+    case wire::ERROR_KIND_INCONCLUSIVE: return ErrorKind::kInconclusive;
     case wire::ERROR_KIND_INTERNAL: return ErrorKind::kInternal;
     default: break;
   }
