@@ -21,3 +21,10 @@ if(RLW_SANITIZE)
     -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(rlw_generated_options INTERFACE -fsanitize=address,undefined)
 endif()
+
+# Test executables: in the sanitizer (Debug) build their own code is compiled without optimisation
+# — it is 40 % of that build's compile time and little of the tests' run time, which is spent in the
+# libraries, still at -O1 (docs/performance.md, "CI build time").
+add_library(rlw_test_options INTERFACE)
+target_link_libraries(rlw_test_options INTERFACE rlw_compile_options)
+target_compile_options(rlw_test_options INTERFACE $<$<CONFIG:Debug>:-O0>)

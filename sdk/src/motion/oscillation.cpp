@@ -20,6 +20,13 @@ Status OscillationMove::validate() const noexcept {
                          "at least 3 periods ({})",
                          amplitude_mm, frequency_hz, periods);
   }
+  // periods / f is the work plan() does (one IGM per cycle) and a number of cycles in an int.
+  if (!(periods / frequency_hz <= kMaxDurationS)) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "oscillation: {} periods at {} Hz last {:.4g} s; at most {} s (fewer periods, or a higher "
+                         "frequency)",
+                         periods, frequency_hz, periods / frequency_hz, kMaxDurationS);
+  }
   return {};
 }
 
@@ -54,6 +61,7 @@ Result<Oscillation> Oscillation::plan(const RobotSpec& spec, const Tool& tool, c
   // Check every setpoint: in reach and range, and within the joint velocity and acceleration limits.
   JointVector q = q_start;
   JointVector qd = JointVector::Zero();
+  if (!(o.ts_ > 0.0)) return Error(ErrorKind::kInvalidArgument, "oscillation: the cycle must be positive");
   const int cycles = static_cast<int>(std::ceil(o.duration_s_ / o.ts_));
   for (int k = 1; k <= cycles; ++k) {
     const double t = std::min(k * o.ts_, o.duration_s_);

@@ -43,6 +43,15 @@ Status drainAll(IRobot& robot, ISensor& sensor, SineExperimentRecord& record) {
 
 Result<SineExperimentRecord> runSineExperiment(IRobot& robot, ISensor& sensor, IClock& clock, const Tool& sensor_tool,
                                                const SineExperimentSettings& settings) {
+  // The duration in seconds before any integer: 3 periods at 1e-10 Hz would overflow the
+  // nanoseconds. A bound on it bounds the record (and the work of planning and analysing it). It is
+  // checked before the oscillation's own bound (the same 600 s), whose message names no experiment.
+  const double duration_s = static_cast<double>(settings.move.periods) / settings.move.frequency_hz;
+  if (settings.move.frequency_hz > 0.0 && !(duration_s <= kMaxSineExperimentS)) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "the sine experiment of {} periods at {:g} Hz would take {:.3g} s; at most {:g} s is allowed",
+                         settings.move.periods, settings.move.frequency_hz, duration_s, kMaxSineExperimentS);
+  }
   if (const Status s = settings.move.validate(); !s) return s.error();
   // y^S is −s_y: the motion must be along the sensor's y axis for the two series to compare.
   if (std::abs(settings.move.axis.normalized().dot(Eigen::Vector3d::UnitY())) < 1.0 - 1e-9) {
@@ -50,14 +59,6 @@ Result<SineExperimentRecord> runSineExperiment(IRobot& robot, ISensor& sensor, I
                          "the sine experiment moves the sensor along its y axis (the sensor measures s_y); the "
                          "axis ({}, {}, {}) is not y",
                          settings.move.axis.x(), settings.move.axis.y(), settings.move.axis.z());
-  }
-  // The duration in seconds before any integer: 3 periods at 1e-10 Hz would overflow the
-  // nanoseconds. A bound on it bounds the record (and the work of planning and analysing it).
-  const double duration_s = static_cast<double>(settings.move.periods) / settings.move.frequency_hz;
-  if (!(duration_s <= kMaxSineExperimentS)) {
-    return Error::format(ErrorKind::kInvalidArgument,
-                         "the sine experiment of {} periods at {:g} Hz would take {:.3g} s; at most {:g} s is allowed",
-                         settings.move.periods, settings.move.frequency_hz, duration_s, kMaxSineExperimentS);
   }
   if (!(settings.trigger_rate_hz > 0.0 && settings.trigger_rate_hz <= 10'000.0) || settings.drain_period_ns <= 0 ||
       settings.drain_period_ns > 1'000'000'000) {

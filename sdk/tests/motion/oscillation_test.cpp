@@ -62,6 +62,19 @@ TEST(Oscillation, TooFastForTheJointsIsRefusedAndChangesNothing) {
   EXPECT_EQ(c->oscillate(test::laserTool(), test::workFrame(), move).error().kind(), ErrorKind::kInvalidArgument);
 }
 
+TEST(Oscillation, MoreThanTenMinutesIsRefusedBeforeAnyWork) {
+  OscillationMove move;
+  move.frequency_hz = 1e-10;  // 6e10 s: cycles that no int counts
+  const Status s = move.validate();
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().kind(), ErrorKind::kInvalidArgument);
+  EXPECT_NE(s.error().message().find("at most 600 s"), std::string_view::npos) << s.error().message();
+  move.frequency_hz = 6.0 / 600.0;  // exactly ten minutes
+  EXPECT_TRUE(move.validate().ok());
+  move.periods = 7;
+  EXPECT_FALSE(move.validate().ok());
+}
+
 TEST(Oscillation, StopSlowsItsClockToAStandstill) {
   auto c = test::controllerAt(test::toolAt(100, 0));
   ASSERT_TRUE(c->oscillate(test::laserTool(), test::workFrame(), OscillationMove{}).ok());

@@ -27,6 +27,11 @@ struct OscillationMove {
   double frequency_hz = 1.5;
   int periods = 6;  ///< including the ramp-in and ramp-out periods; at least 3
 
+  /// The longest oscillation (periods / frequency) a robot plans: ten minutes.
+  static constexpr double kMaxDurationS = 600.0;
+
+  /// kInvalidArgument for a zero axis, an amplitude or frequency not positive and finite, fewer
+  /// than 3 periods, or more than kMaxDurationS of them.
   Status validate() const noexcept;
 };
 
