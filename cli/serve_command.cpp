@@ -49,8 +49,8 @@ constexpr OptionSpec kOptions[] = {
     OptionSpec::inputFile("tls-cert", "TLS on both ports: the server's certificate chain (PEM); needs --tls-key"),
     OptionSpec::inputFile("tls-key", "the TLS private key (PEM)"),
     OptionSpec::number("heartbeat-ms", "close a connection silent for longer")
-        .within(Range::closed(10, 3'600'000), "ms",
-                "longer than a few cycles of 4 ms, and an owner silent for an hour is gone")
+        .within(Range::closed(10, 600'000), "ms",
+                "longer than a few cycles of 4 ms, and an owner silent for ten minutes is gone")
         .byDefault("5000"),
     OptionSpec::text("arm", "the emulated arm: rx90 or rx130", checkWith<&RobotSpec::fromName>).byDefault("rx90"),
     OptionSpec::seed("seed of the emulated cell"),

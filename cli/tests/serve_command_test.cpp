@@ -229,7 +229,7 @@ TEST(Serve, WrongCommandLinesAreUsageErrors) {
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--listen", "127.0.0.1:4000"}).code, 2);
   const Outcome heartbeat = runRlw({"serve", "--cell", "emulator", "--heartbeat-ms", "1"});
   EXPECT_EQ(heartbeat.code, 2);
-  EXPECT_NE(heartbeat.err.find("[10, 3600000] ms"), std::string::npos) << heartbeat.err;
+  EXPECT_NE(heartbeat.err.find("[10, 600000] ms"), std::string::npos) << heartbeat.err;
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--tls-cert", "/etc/hostname"}).code, 2);  // no --tls-key
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--token-file", "/nonexistent/token"}).code, 1);  // kIo
   const Outcome beyond = runRlw({"serve", "--cell", "emulator", "--listen", "0.0.0.0", "--robot-port", "0"});
