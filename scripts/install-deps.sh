@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages that building and testing RLW needs, when they are missing
-# (ccache and mold only speed the build up: CMake uses them when they are there).
+# (ccache and mold only speed the build up: CMake uses them when they are there; clang and its
+# runtime build the fuzz target, `cmake --workflow --preset fuzz`).
 # Idempotent, and silent when everything is already there. Needs root (or sudo) only when
 # something must be installed.
 set -euo pipefail
@@ -10,6 +11,7 @@ packages=(
   libeigen3-dev libasio-dev libfmt-dev libssl-dev
   libprotobuf-dev protobuf-compiler
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev
   ccache mold
 )
 

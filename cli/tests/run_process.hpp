@@ -28,7 +28,7 @@ namespace rlw::cli::test {
 struct ProcessOutcome {
   int code = -1;            ///< the exit code; -1 when killed
   bool timed_out = false;   ///< killed at the bound
-  long max_rss_kb = 0;      ///< the child's peak resident memory
+  long max_rss_kb = 0;      ///< the child's peak resident memory (on Linux including its parent's at the fork)
   std::string out;          ///< standard output, when not sent to a file
   std::string err;
 };
