@@ -13,8 +13,11 @@
 #include "rlw/conformance/certificate_json.hpp"
 #include "rlw/conformance/junit_xml.hpp"
 #include "rlw/conformance/profile.hpp"
+#include "rlw/conformance/remote_target.hpp"
 #include "rlw/conformance/report_summary.hpp"
 #include "rlw/conformance/runner.hpp"
+#include "rlw/remote/address.hpp"
+#include "rlw/remote/token.hpp"
 
 namespace rlw::cli {
 namespace conformance_command {
@@ -28,23 +31,32 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 Status checkRobot(std::string_view name) {
+  if (remote::Address::looksLikeAddress(std::string(name))) return {};  // parsed in useServers
   const std::vector<std::string> known = conformance::registeredAdapters();
   if (std::find(known.begin(), known.end(), name) != known.end()) return {};
-  return Error::format(ErrorKind::kNotFound, "unknown robot adapter '{}'; this build certifies: {}", name,
+  return Error::format(ErrorKind::kNotFound, "unknown robot adapter '{}'; this build certifies: {}, or a server tcp://HOST:PORT", name,
                        joined(known));
 }
 
 Status checkSensor(std::string_view name) {
+  if (remote::Address::looksLikeAddress(std::string(name))) return {};  // parsed in useServers
   const std::vector<std::string> known = conformance::registeredSensors();
   if (std::find(known.begin(), known.end(), name) != known.end()) return {};
-  return Error::format(ErrorKind::kNotFound, "unknown sensor adapter '{}'; this build certifies: {}", name,
+  return Error::format(ErrorKind::kNotFound, "unknown sensor adapter '{}'; this build certifies: {}, or a server tcp://HOST:PORT", name,
                        joined(known));
 }
 
 constexpr OptionSpec kOptions[] = {
-    OptionSpec::names("robot", "the robot adapters to certify, comma-separated (--list names them)", 8, checkRobot),
-    OptionSpec::names("sensor", "the sensor adapters on them, comma-separated, for the cell profiles (Cell.Sync)", 8,
-                      checkSensor),
+    OptionSpec::names("robot",
+                      "the robot adapters to certify, comma-separated (--list names them), or a server: "
+                      "tcp://HOST:PORT or tls://HOST:PORT",
+                      8, checkRobot),
+    OptionSpec::names("sensor",
+                      "the sensor adapters on them, comma-separated, for the cell profiles (Cell.Sync), or the "
+                      "sensor's server",
+                      8, checkSensor),
+    OptionSpec::inputFile("token-file", "the token the servers need (a file; for --robot tcp://...)"),
+    OptionSpec::inputFile("tls-ca", "the certificate a tls://... server's must be or be signed by (PEM)"),
     OptionSpec::names("profile", "the profiles to run, comma-separated (default: all; --list names them)", 8,
                       checkWith<conformance::findProfile>),
     OptionSpec::outputFile("junit", "also write JUnit XML to this file"),
@@ -77,6 +89,41 @@ int list(Io& io) {
   return kExitOk;
 }
 
+// --robot tcp://HOST:PORT [--sensor tcp://HOST:PORT]: the adapter "remote" at those servers.
+Status useServers(const Arguments& args, conformance::RunOptions& options) {
+  const auto isAddress = [](const std::string& name) { return remote::Address::looksLikeAddress(name); };
+  const bool robot_server = std::any_of(options.adapters.begin(), options.adapters.end(), isAddress);
+  const bool sensor_server = std::any_of(options.sensors.begin(), options.sensors.end(), isAddress);
+  const bool named_remote =
+      std::find(options.adapters.begin(), options.adapters.end(), conformance::kRemoteAdapter) != options.adapters.end();
+  if (!robot_server && (sensor_server || named_remote)) {
+    return Error(ErrorKind::kInvalidArgument,
+                 "a served cell is named by its servers' addresses: --robot tcp://HOST:PORT [--sensor tcp://HOST:PORT]");
+  }
+  if (!robot_server) return {};
+  if (options.adapters.size() != 1 || options.sensors.size() > 1 || (!options.sensors.empty() && !sensor_server)) {
+    return Error(ErrorKind::kInvalidArgument,
+                 "give one robot server (--robot tcp://HOST:PORT) and at most one sensor server (--sensor tcp://HOST:PORT)");
+  }
+  conformance::RemoteTarget target;
+  for (const std::string& address : {options.adapters.front(), options.sensors.empty() ? std::string() : options.sensors.front()}) {
+    if (address.empty()) continue;
+    if (const Result<remote::Address> parsed = remote::Address::parse(address); !parsed.ok()) return parsed.error();
+  }
+  target.robot_address = options.adapters.front();
+  target.sensor_address = options.sensors.empty() ? std::string() : options.sensors.front();
+  if (const auto file = args.value("token-file")) {
+    const Result<std::string> token = remote::readTokenFile(*file);
+    if (!token.ok()) return token.error();
+    target.options.token = *token;
+  }
+  target.options.tls_ca_file = args.value("tls-ca").value_or("");
+  conformance::setRemoteTarget(target);
+  options.adapters = {std::string(conformance::kRemoteAdapter)};
+  if (!options.sensors.empty()) options.sensors = {std::string(conformance::kRemoteAdapter)};
+  return {};
+}
+
 int run(const Arguments& args, Io& io) {
   if (args.has("list")) return list(io);
   conformance::RunOptions options;
@@ -98,6 +145,14 @@ int run(const Arguments& args, Io& io) {
                                             joined(options.sensors), joined(options.profiles)));
     }
   }
+  if (const Status servers = useServers(args, options); !servers.ok()) {
+    return servers.error().kind() == ErrorKind::kIo ? reportError(io, kWords, servers.error())
+                                                    : reportUsageError(io, kWords, servers.error());
+  }
+  // The servers are this run's only: a later run in this process (a test binary) starts without.
+  struct ForgetServers {
+    ~ForgetServers() { conformance::setRemoteTarget({}); }
+  } forget;
   const Result<conformance::ConformanceReport> report = conformance::runConformance(options);
   if (!report.ok()) {
     // Names and combinations are checked before anything runs: those are the command line's.
@@ -129,7 +184,8 @@ const Command kConformanceCommand = {
     "conformance",
     "certify robot (and sensor) adapters: run the conformance profiles, write the certificate",
     "rlw conformance --robot NAME[,NAME...] [--sensor NAME[,NAME...]] [--profile NAME[,NAME...]]\n"
-    "                [--junit FILE] [--json FILE] | --list",
+    "                [--junit FILE] [--json FILE] | --list\n"
+    "rlw conformance --robot tcp://HOST:PORT [--sensor tcp://HOST:PORT] [--token-file F] [--tls-ca F] ...",
     "Runs the conformance profiles against the adapters this build certifies, each check on a fresh\n"
     "robot (or cell), with googletest in a child of this process. The robot profiles (Robot.Motion)\n"
     "need --robot; the cell profiles (Cell.Sync) test a robot with a sensor on it and need --sensor\n"
@@ -143,7 +199,11 @@ const Command kConformanceCommand = {
     "all (a temporary file beside them, renamed when complete). Both profiles take about a second\n"
     "(release build; some 10 s under the sanitizers).\n"
     "--list prints {\"robots\":[...],\"sensors\":[...],\"profiles\":[{\"name\",\"description\",\n"
-    "\"needs_sensor\",\"checks\"}]}. Checks, figures and thresholds: docs/conformance.md.",
+    "\"needs_sensor\",\"checks\"}]}. Checks, figures and thresholds: docs/conformance.md.\n"
+    "With server addresses the adapter is \"remote\": the checks run against a server of the RLW wire\n"
+    "protocol in another process (rlw serve, a vendor's runtime), no adapter code compiled in; a\n"
+    "test cell (rlw serve --cell emulator) makes a fresh cell for every check, a real one skips the\n"
+    "checks that need that (docs/protocol.md).",
     conformance_command::kOptions,
     conformance_command::run};
 
