@@ -24,20 +24,26 @@ target_include_directories(rlw_conformance_archive
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rlw_conformance_archive
   PUBLIC rlw::sdk GTest::gtest
-  PRIVATE rlw_conformance_proto rlw_compile_options)
+  PRIVATE rlw_conformance_proto $<BUILD_INTERFACE:rlw_compile_options>)
 
 # The suites and the registrations are static initialisers that nothing else references, which a
 # static library would leave out of the link: whoever links them links the whole archive.
 add_library(rlw_conformance INTERFACE)
 add_library(rlw::conformance ALIAS rlw_conformance)
-target_link_libraries(rlw_conformance INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,rlw_conformance_archive>")
+# The archive is named by its alias, which is also its installed name (the export leaves the
+# name inside the generator expression as written).
+add_library(rlw::conformance_archive ALIAS rlw_conformance_archive)
+target_link_libraries(rlw_conformance INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,rlw::conformance_archive>")
 
-add_library(rlw_conformance_adapters_archive STATIC ${CMAKE_CURRENT_SOURCE_DIR}/adapters/registered_adapters.cpp)
-target_link_libraries(rlw_conformance_adapters_archive PUBLIC rlw::conformance rlw::emulator PRIVATE rlw_compile_options)
-add_library(rlw_conformance_adapters INTERFACE)
-add_library(rlw::conformance_adapters ALIAS rlw_conformance_adapters)
-target_link_libraries(rlw_conformance_adapters INTERFACE
-  "$<LINK_LIBRARY:WHOLE_ARCHIVE,rlw_conformance_adapters_archive>")
+# The registrations name the emulated cell: built with it.
+if(RLW_BUILD_EMULATOR)
+  add_library(rlw_conformance_adapters_archive STATIC ${CMAKE_CURRENT_SOURCE_DIR}/adapters/registered_adapters.cpp)
+  target_link_libraries(rlw_conformance_adapters_archive PUBLIC rlw::conformance rlw::emulator PRIVATE rlw_compile_options)
+  add_library(rlw_conformance_adapters INTERFACE)
+  add_library(rlw::conformance_adapters ALIAS rlw_conformance_adapters)
+  target_link_libraries(rlw_conformance_adapters INTERFACE
+    "$<LINK_LIBRARY:WHOLE_ARCHIVE,rlw_conformance_adapters_archive>")
+endif()
 
 if(RLW_BUILD_TESTS)
   add_subdirectory(tests)
@@ -49,8 +55,9 @@ endif()
 add_library(rlw_conformance_remote_archive STATIC ${CMAKE_CURRENT_SOURCE_DIR}/remote/remote_adapter.cpp)
 target_include_directories(rlw_conformance_remote_archive PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/remote/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(rlw_conformance_remote_archive PUBLIC rlw::conformance rlw::remote PRIVATE rlw_compile_options)
+target_link_libraries(rlw_conformance_remote_archive PUBLIC rlw::conformance rlw::remote PRIVATE $<BUILD_INTERFACE:rlw_compile_options>)
 add_library(rlw_conformance_remote INTERFACE)
 add_library(rlw::conformance_remote ALIAS rlw_conformance_remote)
+add_library(rlw::conformance_remote_archive ALIAS rlw_conformance_remote_archive)
 target_link_libraries(rlw_conformance_remote INTERFACE
-  "$<LINK_LIBRARY:WHOLE_ARCHIVE,rlw_conformance_remote_archive>")
+  "$<LINK_LIBRARY:WHOLE_ARCHIVE,rlw::conformance_remote_archive>")

@@ -15,7 +15,7 @@ target_include_directories(rlw_sdk PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(rlw_sdk
   PUBLIC Eigen3::Eigen fmt::fmt
-  PRIVATE rlw_proto rlw_compile_options)
+  PRIVATE rlw_proto $<BUILD_INTERFACE:rlw_compile_options>)
 set_target_properties(rlw_sdk PROPERTIES OUTPUT_NAME rlw)
 
 # rlw::remote — the RLW wire protocol (docs/protocol.md): the Remote* clients of the interfaces and
@@ -35,5 +35,6 @@ target_include_directories(rlw_remote PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/re
 target_compile_definitions(rlw_remote PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED)
 target_link_libraries(rlw_remote
   PUBLIC rlw::sdk
-  PRIVATE rlw_protocol_proto OpenSSL::SSL OpenSSL::Crypto Threads::Threads rlw_compile_options rlw_asio_options)
+  PRIVATE rlw_protocol_proto OpenSSL::SSL OpenSSL::Crypto Threads::Threads $<BUILD_INTERFACE:rlw_compile_options>
+          $<BUILD_INTERFACE:rlw_asio_options>)
 set_target_properties(rlw_remote PROPERTIES OUTPUT_NAME rlw_remote)

@@ -9,7 +9,7 @@ target_include_directories(rlw_emulator PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_definitions(rlw_emulator PRIVATE RLW_EMULATOR_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rlw_emulator PUBLIC rlw::sdk PRIVATE rlw_compile_options)
+target_link_libraries(rlw_emulator PUBLIC rlw::sdk PRIVATE $<BUILD_INTERFACE:rlw_compile_options>)
 
 if(RLW_BUILD_TESTS)
   # One test binary for the emulated cell (the machine has 2 cores: few binaries, short runs).

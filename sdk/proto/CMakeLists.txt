@@ -4,7 +4,7 @@ file(GLOB RLW_PROTO_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rlw/*.pr
 add_library(rlw_proto STATIC ${RLW_PROTO_FILES})
 protobuf_generate(TARGET rlw_proto LANGUAGE cpp PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(rlw_proto SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>)
-target_link_libraries(rlw_proto PUBLIC protobuf::libprotobuf PRIVATE rlw_generated_options)
+target_link_libraries(rlw_proto PUBLIC protobuf::libprotobuf PRIVATE $<BUILD_INTERFACE:rlw_generated_options>)
 set_target_properties(rlw_proto PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Generated sources are compiled one by one (their file-local names are not meant to meet).
 set_target_properties(rlw_proto PROPERTIES UNITY_BUILD OFF)
@@ -17,5 +17,5 @@ protobuf_generate(TARGET rlw_protocol_proto LANGUAGE cpp
                   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
                   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(rlw_protocol_proto SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>)
-target_link_libraries(rlw_protocol_proto PUBLIC protobuf::libprotobuf PRIVATE rlw_generated_options)
+target_link_libraries(rlw_protocol_proto PUBLIC protobuf::libprotobuf PRIVATE $<BUILD_INTERFACE:rlw_generated_options>)
 set_target_properties(rlw_protocol_proto PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD OFF)
