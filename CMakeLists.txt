@@ -28,6 +28,7 @@ endif()
 
 include(cmake/RlwBuildSpeed.cmake)
 include(cmake/RlwCompileOptions.cmake)
+include(cmake/RlwConformance.cmake)
 if(RLW_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "RLW_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")

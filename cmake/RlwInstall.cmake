@@ -48,6 +48,7 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/rlwConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/rlwConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/rlwConfig.cmake ${PROJECT_BINARY_DIR}/rlwConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/RlwConformance.cmake
   DESTINATION ${RLW_INSTALL_CMAKEDIR} COMPONENT dev)
 
 # rlw-dev: `cpack -G DEB` in the build tree. Depends on the Debian packages the headers and the

@@ -12,3 +12,4 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(rlw 0.1 CONFIG REQUIRED)
 
 add_subdirectory(first_program)
+add_subdirectory(custom_adapter)
