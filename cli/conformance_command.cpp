@@ -1,5 +1,5 @@
 // conformance_command.cpp — `rlw conformance`: certifies robot adapters, and the cells they make
-// with sensor adapters, against the conformance profiles (GUIDE, "Conformance";
+// with sensor adapters, against the conformance profiles (docs/conformance.md;
 // docs/conformance.md). The JSON certificate goes to standard output (or --json FILE), the
 // readable summary to standard error, JUnit XML to --junit FILE; the exit code is 1 when a check
 // fails.

@@ -1,4 +1,4 @@
-# conformance — the conformance suites (GUIDE, "Conformance"; docs/conformance.md): abstract
+# conformance — the conformance suites (docs/conformance.md): abstract
 # googletest suites parameterised by a robot (or cell) factory, the runner and the certificate, in
 # rlw::conformance, which depends on the SDK and its interfaces only; and
 # rlw::conformance_adapters, the one registration file that names the adapters this build

@@ -1,5 +1,5 @@
 # The stable SDK: one library, rlw::sdk, with one folder per area under include/rlw/ and src/
-# (GUIDE, "Areas of the SDK"). It depends on nothing of ours.
+# (docs/architecture.md, "Areas of the SDK"). It depends on nothing of ours.
 add_subdirectory(proto)
 
 file(GLOB_RECURSE RLW_SDK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

@@ -1,5 +1,5 @@
 // registered_adapters.cpp — the adapters this build certifies: the one file of conformance/ that
-// names concrete adapters (GUIDE, "Layout": conformance depends on sdk and interfaces only, except
+// names concrete adapters (docs/architecture.md: conformance depends on sdk and interfaces only, except
 // in the registration file). Each instantiates the abstract suites under the adapter's name, which
 // `rlw conformance --robot NAME [--sensor NAME]` selects (docs/conformance.md, "Certifying an
 // adapter").

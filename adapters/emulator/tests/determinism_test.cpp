@@ -1,4 +1,4 @@
-// determinism_test.cpp — the emulated cell's promise (GUIDE, "Time"): the same calls at the same
+// determinism_test.cpp — the emulated cell's promise (docs/conventions.md, "Time"): the same calls at the same
 // simulated times with the same seed give the same numbers, bit for bit, at every time_scale.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,4 @@
-// safety_test.cpp — the safety property of trajectory-based control (GUIDE, "Interfaces that can
-// cross a network"; thesis 6.3): if the host goes silent, the robot reaches the end of the Tool
+// safety_test.cpp — the safety property of trajectory-based control (docs/interfaces.md, "Across a network"; thesis 6.3): if the host goes silent, the robot reaches the end of the Tool
 // Trajectory Buffer and stops smoothly on its last location.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // trajectory_generator.cpp — the real-time Setpoint Generator and Tool Trajectory Buffer
-// (rlw/motion/trajectory_generator.hpp; thesis 6.3–6.4 with the ERRATA; docs/motion.md).
+// (rlw/motion/trajectory_generator.hpp; thesis 6.3–6.4 with its errata, docs/errata.md; docs/motion.md).
 #include "rlw/motion/trajectory_generator.hpp"
 
 #include <algorithm>
@@ -47,7 +47,7 @@ double brakeCap(double beta, double alpha, double d, double sigma, double ts) no
   return std::max(beta, 0.5 * (-at + std::sqrt(at * at + 4.0 * c)));
 }
 
-// The exact discrete braking law (the ERRATA's eq. 6.22/6.24, discretised). A discrete stop from σ
+// The exact discrete braking law (the corrected eq. 6.22/6.24, discretised). A discrete stop from σ
 // with m = ⌊σ / αTs⌋ decrements of α·Ts and one last partial one r = σ − m α Ts covers
 //   D(σ) = Ts (m σ − α Ts m² / 2 + r / 2)
 // (trapezoidal rule). The law returns the σ_k+1 whose stop ends exactly on the target, d ahead of

@@ -1,5 +1,5 @@
 // euler_xyz_test.cpp — X-Y-Z Euler angles (Stäubli Rx Ry Rz) both ways, including β = ±90°
-// (rlw/geometry/euler_xyz.hpp; thesis eq. 3.6 with the ERRATA for B.24–B.27).
+// (rlw/geometry/euler_xyz.hpp; thesis eq. 3.6 with the errata (docs/errata.md) of B.24–B.27).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -28,7 +28,7 @@ TEST(EulerXyz, IsTheProductRotXRotYRotZ) {
 }
 
 TEST(EulerXyz, ThesisToolHasToolXAsWeldingDirection) {
-  // ERRATA, "Facts checked independently": [0, 90, -90 deg] maps tool x onto flange −y.
+  // Checked independently of the thesis: [0, 90, -90 deg] maps tool x onto flange −y.
   const Eigen::Matrix3d r = rotationFromEulerXyz({0.0, degToRad(90), degToRad(-90)});
   EXPECT_LT((r.col(0) - Eigen::Vector3d(0, -1, 0)).norm(), 1e-15);
   EXPECT_LT((r.col(2) - Eigen::Vector3d(1, 0, 0)).norm(), 1e-15);

@@ -1,4 +1,4 @@
-// dgm_test.cpp — the symbolic DGM of app. C.1 equals the modified-DH chain of the ERRATA
+// dgm_test.cpp — the symbolic DGM of app. C.1 equals the modified-DH chain of MdhChain::nominal()
 // (rlw/kinematics/dgm.hpp, rlw/kinematics/mdh_chain.hpp).
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // rlw/conformance/build_info.hpp — what a certificate says about the build that ran the suite: the
-// suite's version, the SDK's (the CMake project version) and the source revision (GUIDE,
-// "Conformance").
+// suite's version, the SDK's (the CMake project version) and the source revision
+// (docs/conformance.md).
 #pragma once
 
 #include <string_view>

@@ -1,6 +1,6 @@
 // rlw/conformance/cell_under_test.hpp — CellUnderTest and CellFactory: how an abstract cell
 // conformance suite (Cell.Sync, thesis 6.5) gets a robot and a sensor mounted on it to test
-// (GUIDE, "Conformance": suites parameterised by a factory; docs/conformance.md, docs/sync.md).
+// (docs/conformance.md: suites parameterised by a factory; docs/sync.md).
 //
 // A cell is a robot with a seam sensor on its flange and a straight seam in reach. The suite
 // reaches it through the interfaces only — IRobot, ISensor, IClock — plus what the host knows
@@ -51,7 +51,7 @@ struct CellTruth {
 struct CellUnderTest {
   IRobot* robot = nullptr;
   ISensor* sensor = nullptr;
-  /// The robot controller's clock (GUIDE, "Time"): the suite sleeps on it to let motion happen.
+  /// The robot controller's clock (docs/conventions.md, "Time"): the suite sleeps on it to let motion happen.
   IClock* clock = nullptr;
   /// The nominal sensor tool T_N_S the host uses (its calibration result).
   Tool sensor_tool;

@@ -1,6 +1,6 @@
 // rlw/conformance/certificate_json.hpp — the JSON certificate of a conformance run, written through
-// protobuf's JSON mapping of conformance/proto/rlw/conformance/certificate.proto (GUIDE,
-// "Conformance"; docs/conformance.md has an example).
+// protobuf's JSON mapping of conformance/proto/rlw/conformance/certificate.proto
+// (docs/conformance.md has an example).
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
 // rlw/conformance/check_outcome.hpp — CheckOutcome: what one conformance check found: its figures,
 // the problems that are not figures (a refused command, a wrong stop reason), or why it could not
-// run (GUIDE, "Conformance").
+// run (docs/conformance.md).
 #pragma once
 
 #include <optional>

@@ -1,5 +1,5 @@
 // rlw/conformance/conformance_report.hpp — ConformanceReport: the outcome of a conformance run, the
-// content of the certificate (GUIDE, "Conformance": suite version, SDK version, adapter name and
+// content of the certificate (docs/conformance.md: suite version, SDK version, adapter name and
 // version, git revision, each measured figure), for robots and, in the cell profiles, the sensors
 // on them. Plain values that map one to one onto
 // conformance/proto/rlw/conformance/certificate.proto.

@@ -1,5 +1,5 @@
 // rlw/conformance/figure.hpp — Figure: one number a conformance check measured, the published
-// threshold it is compared with, and where it was worst (GUIDE, "Conformance": each check measures
+// threshold it is compared with, and where it was worst (docs/conformance.md: each check measures
 // a number and compares it with a published threshold, and the report says both).
 #pragma once
 

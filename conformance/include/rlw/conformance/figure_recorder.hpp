@@ -1,7 +1,7 @@
 // rlw/conformance/figure_recorder.hpp — FigureRecorder: the process-wide record of the figures the
 // conformance tests measured and of the adapters (robots, and the sensors of the cell profiles)
-// they ran against, per googletest test, from which the runner writes the certificate (GUIDE,
-// "Conformance"). Thread-safe.
+// they ran against, per googletest test, from which the runner writes the certificate
+// (docs/conformance.md). Thread-safe.
 #pragma once
 
 #include <map>

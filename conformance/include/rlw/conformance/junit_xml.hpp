@@ -1,4 +1,4 @@
-// rlw/conformance/junit_xml.hpp — a conformance run as JUnit XML for CI (GUIDE, "Conformance"): one
+// rlw/conformance/junit_xml.hpp — a conformance run as JUnit XML for CI (docs/conformance.md): one
 // testsuite per adapter and suite, one testcase per check with its figures as properties (`name`
 // and `threshold_<name>`, as the tests record them for googletest's own XML), failures and skips
 // with their messages.

@@ -1,5 +1,5 @@
 // rlw/conformance/profile.hpp — Profile: a named group of conformance checks, one abstract
-// googletest suite (GUIDE, "Conformance": Robot.Motion, Robot.Streaming, Sensor.LaserLine, ...).
+// googletest suite (docs/conformance.md: Robot.Motion, Robot.Streaming, Sensor.LaserLine, ...).
 // A profile selects its tests by the gtest filter "<adapter>/<suite>.*"; a cell profile, which tests
 // a robot with a sensor on it, by "<robot adapter>/<suite>.*/*_with_<sensor adapter>".
 #pragma once

@@ -1,5 +1,5 @@
 // rlw/conformance/report_summary.hpp — the readable summary of a conformance run: per check the
-// verdict, and every figure with its threshold (GUIDE, "Conformance": the report says both).
+// verdict, and every figure with its threshold (docs/conformance.md: the report says both).
 #pragma once
 
 #include <string>

@@ -1,6 +1,6 @@
 // rlw/conformance/rest_figures.hpp — how a trajectory ends: at rest on its last location (thesis
-// 6.4.3: "the velocity becomes zero at the endpoint"; GUIDE: the robot reaches the end of the
-// buffer and stops smoothly).
+// 6.4.3: "the velocity becomes zero at the endpoint"; the safety property of docs/interfaces.md:
+// the robot reaches the end of the buffer and stops smoothly).
 #pragma once
 
 #include "rlw/conformance/figure.hpp"

@@ -1,5 +1,5 @@
 // rlw/conformance/robot_motion_checks.hpp — the checks of the profile Robot.Motion (thesis 6.3–6.4,
-// GUIDE "Interfaces that can cross a network"), as plain functions of a robot under test: each
+// docs/interfaces.md, "Across a network"), as plain functions of a robot under test: each
 // drives the robot through the interfaces, measures its figures and returns them with any problem.
 // The googletest suite RobotMotion (robot_motion_suite.hpp) runs one per test on a fresh robot;
 // docs/conformance.md defines every figure and threshold.

@@ -1,5 +1,5 @@
 // rlw/conformance/robot_under_test.hpp — RobotUnderTest and RobotFactory: how an abstract
-// conformance suite gets a robot to test (GUIDE, "Conformance": suites parameterised by a factory,
+// conformance suite gets a robot to test (docs/conformance.md: suites parameterised by a factory,
 // googletest's "abstract tests" pattern; docs/conformance.md).
 //
 // Every check asks the factory for a fresh robot, so no check depends on what another left behind.
@@ -20,7 +20,7 @@ namespace rlw::conformance {
 
 struct RobotUnderTest {
   IRobot* robot = nullptr;
-  /// The robot controller's clock (GUIDE, "Time"): the suite sleeps on it to let motion happen.
+  /// The robot controller's clock (docs/conventions.md, "Time"): the suite sleeps on it to let motion happen.
   IClock* clock = nullptr;
   /// Presses the cell's emergency-stop button. An emergency stop is hardware: an adapter provides
   /// this hook only where something can press it (the emulated cell can); without it the checks

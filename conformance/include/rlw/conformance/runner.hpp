@@ -1,6 +1,6 @@
 // rlw/conformance/runner.hpp — the conformance runner: runs the abstract suites of chosen profiles
 // against chosen adapters with googletest and collects every check's verdict and figures into a
-// ConformanceReport (GUIDE, "Conformance"; docs/conformance.md).
+// ConformanceReport (docs/conformance.md).
 //
 // The adapters are those the suites of this binary are instantiated for (the registration file of
 // a build names them). The run happens in a child process forked from this one — the same program,

@@ -1,6 +1,6 @@
 // rlw/conformance/sync_figures.hpp — the figures of the profile Cell.Sync (thesis 6.5): the delay
 // ΔT found against the truth, the residual of the synchronised seam, the pairing of each result
-// with its trigger (ERRATA, section 6.5: by index, never by arrival; a lost result is dropped,
+// with its trigger (docs/errata.md, section 6.5: by index, never by arrival; a lost result is dropped,
 // never paired with the wrong joints), the accounting of lost and dropped results, and what
 // free-running costs. docs/conformance.md ("Cell.Sync") gives the reasons for the thresholds.
 #pragma once

@@ -1,6 +1,6 @@
 // rlw/core/error.hpp — the one error type of the SDK: a kind and a message a person can act on.
 //
-// Errors are values (GUIDE, "Conventions"). The message is stored inline in a fixed buffer, so
+// Errors are values (docs/conventions.md). The message is stored inline in a fixed buffer, so
 // creating, copying and returning an Error never touches the heap: errors may be produced inside
 // the 4 ms cycle. Messages longer than the buffer are truncated, never lost silently: they end
 // in "...".

@@ -1,6 +1,6 @@
 // rlw/core/random.hpp — the SDK's seeded random number generator.
 //
-// Determinism (GUIDE, "Time"): every simulated error source — sensor noise, robot model errors,
+// Determinism (docs/conventions.md, "Time"): every simulated error source — sensor noise, robot model errors,
 // timing jitter — draws from a Random constructed with an explicit seed, so a run with a given
 // seed gives the same numbers every time, on every platform. The standard library's
 // distributions are implementation-defined, so the distributions are written here: xoshiro256**

@@ -1,7 +1,7 @@
 // rlw/core/result.hpp — Result<T>: either a value or an rlw::Error, and Status = Result<void>.
 //
-// Every fallible SDK call returns one of these instead of throwing (GUIDE: no exception inside the
-// 4 ms cycle, typed errors everywhere). A Result is a plain value; it never allocates by itself.
+// Every fallible SDK call returns one of these instead of throwing (docs/conventions.md, "Errors": no
+// exception inside the 4 ms cycle, typed errors everywhere). A Result is a plain value; it never allocates by itself.
 #pragma once
 
 #include <cassert>

@@ -1,8 +1,8 @@
 // rlw/core/units.hpp — unit conventions and conversions.
 //
 // Inside the SDK lengths are millimetres and angles radians; degrees appear only at the edges
-// (command line, files, logs), with the unit in the name (GUIDE, "Conventions"). Time is an
-// integer count of nanoseconds on the robot controller's monotonic clock (GUIDE, "Time").
+// (command line, files, logs), with the unit in the name (docs/conventions.md). Time is an
+// integer count of nanoseconds on the robot controller's monotonic clock (docs/conventions.md, "Time").
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // rlw/geometry/euler_xyz.hpp — X-Y-Z Euler angles, the Stäubli Rx Ry Rz convention
-// (thesis 3.3.2, eq. 3.6; appendix B.3.2 with the ERRATA: B.24–B.27 as printed are a Z-X-Z
+// (thesis 3.3.2, eq. 3.6; appendix B.3.2 with its errata (docs/errata.md): B.24–B.27 as printed are a Z-X-Z
 // product and are not used).
 //
 //   R = rot(x, rx) · rot(y, ry) · rot(z, rz)

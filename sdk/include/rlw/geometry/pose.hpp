@@ -1,7 +1,7 @@
 // rlw/geometry/pose.hpp — Pose: the location of one frame in another, as a position in mm and a
 // unit quaternion (thesis 3.2, appendix B.1–B.2).
 //
-// Naming follows the thesis' ^a_b T (GUIDE, "Conventions"): a variable T_a_b is the pose of frame
+// Naming follows the thesis' ^a_b T (docs/conventions.md): a variable T_a_b is the pose of frame
 // b in frame a, so T_a_b * T_b_c == T_a_c and T_a_b.transformPoint(p_b) == p_a.
 #pragma once
 

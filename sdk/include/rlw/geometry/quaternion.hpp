@@ -4,8 +4,8 @@
 // Quaternions are Eigen::Quaterniond (w = q_s, (x, y, z) = q_v); the product is the Hamilton
 // product of eq. B.22. q and −q are the same rotation. Functions that build a quaternion from a
 // rotation return the one with w ≥ 0. Slerp takes the short way round; squad and its intermediate
-// quaternions expect their keys brought into one hemisphere first (alignHemisphere), as the
-// ERRATA's notes require.
+// quaternions expect their keys brought into one hemisphere first (alignHemisphere), as every
+// interpolation of orientation needs (docs/geometry.md).
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,5 @@
 // rlw/interfaces/i_clock.hpp — IClock: the cell's time, the robot controller's monotonic clock
-// (GUIDE, "Time"). For an emulated cell, sleeping advances the simulation: with time_scale 0 as
+// (docs/conventions.md, "Time"). For an emulated cell, sleeping advances the simulation: with time_scale 0 as
 // fast as possible in lockstep, with 1 in step with the wall clock.
 #pragma once
 

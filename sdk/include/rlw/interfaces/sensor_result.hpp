@@ -15,7 +15,7 @@ namespace rlw {
 
 struct SensorResult {
   /// The index of the trigger that started the acquisition (the index, not the arrival time, ties
-  /// a result to its trigger — ERRATA, section 6.5). In free-running mode, the sensor's own count.
+  /// a result to its trigger — docs/errata.md, section 6.5). In free-running mode, the sensor's own count.
   std::uint64_t trigger_index = 0;
   /// Controller time at which the result arrived at the robot controller, ns. Not the
   /// acquisition time: that is t_T + ΔT (section 6.5.1). In free-running mode, where there is no

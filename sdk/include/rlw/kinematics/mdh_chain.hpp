@@ -2,7 +2,8 @@
 // Khalil–Kleinfinger) Denavit–Hartenberg parameters, followed by a fixed flange offset.
 //
 // Link j is T_{j-1}_j = Rot_x(α_j) · Trans_x(d_j) · Rot_z(θ_j) · Trans_z(r_j) with θ_j = q_j + θ0_j.
-// MdhChain::nominal() is the RX chain of the ERRATA ("Facts checked independently"):
+// MdhChain::nominal() is the RX chain checked against the symbolic DGM of app. C.1
+// (docs/kinematics.md; dgm_test.cpp):
 //   (α, d, θ0, r) = (0, 0, 0, 0), (−π/2, 0, −π/2, 0), (0, D3, π/2, 0), (π/2, 0, 0, RL4),
 //                   (−π/2, 0, 0, 0), (π/2, 0, 0, 0), then Trans_z(D6) to the flange.
 // It is the base of the "actual" robot models (actual_robot_model.hpp): encoder offsets are θ0

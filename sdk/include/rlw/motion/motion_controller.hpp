@@ -9,15 +9,15 @@
 //
 // Trajectories (docs/motion.md has the equations):
 //   - positions: a cubic Hermite per segment with tangents from the three-point (Bessel) formula
-//     on chord-length knots — the thesis' central difference (ERRATA, eq. 6.6) scaled to the
+//     on chord-length knots — the thesis' central difference (docs/errata.md, eq. 6.6) scaled to the
 //     segment (eq. 6.7–6.8); orientations: squad (eq. 6.11) with intermediate quaternions
 //     generalised to the same knots (eq. 6.13 when the knots are equal);
 //   - the path parameter s is continuous across segments; dλ/dt is rescaled at every boundary so
-//     that the tool velocity is (the ERRATA's eq. 6.19, derived from continuity);
+//     that the tool velocity is (the corrected eq. 6.19, derived from continuity);
 //   - λ control: ds/dt rises at the acceleration bounds to the velocity bounds of the segment it is
 //     in, and slows down ahead of anything slower — a slower segment, a rotation, a joint speed or
 //     acceleration limit — so that no bound is exceeded inside any segment; it comes to rest
-//     exactly on the last location (the ERRATA's eq. 6.22/6.24, discretised exactly);
+//     exactly on the last location (the corrected eq. 6.22/6.24, discretised exactly);
 //   - each setpoint goes through the IGM in the configuration the motion started in.
 //
 // What happens at the limits (also in docs/motion.md):

@@ -9,7 +9,7 @@
 namespace rlw {
 
 /// s_nq = q · round((s_nom + U[−m, m)) / q) for each of s_x, s_y, s_z, s_rx, with m = spec.noise
-/// and q = spec.quantisation of that feature: noise first, quantisation second (ERRATA). A zero
+/// and q = spec.quantisation of that feature: noise first, quantisation second (docs/errata.md). A zero
 /// q leaves the noisy value unrounded. An onsheet measurement draws exactly four numbers from
 /// `rng`, in the order s_x, s_y, s_z, s_rx, whatever the amounts; an off-sheet one is returned
 /// unchanged and draws none.

@@ -39,7 +39,7 @@ class JointSampleRing {
   std::optional<Nanoseconds> newestTime() const noexcept;
 
   /// The measured joints at time t by linear interpolation between the bracketing samples —
-  /// eq. 6.27 with the ERRATA's corrected weights:
+  /// eq. 6.27 with the corrected corrected weights:
   ///   q(t) = ((t_k+1 − t) q_k + (t − t_k) q_k+1) / (t_k+1 − t_k).
   BracketOutcome interpolate(Nanoseconds t, JointVector& q_measured) const noexcept;
 

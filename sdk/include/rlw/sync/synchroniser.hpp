@@ -1,6 +1,6 @@
 // rlw/sync/synchroniser.hpp — Synchroniser: robot–sensor synchronisation (thesis 6.5.1). It pairs
 // each sensor result with its trigger by index, takes the acquisition time t_S = t_T + ΔT
-// (eq. 6.26), interpolates the measured joints at t_S (eq. 6.27, ERRATA weights), and computes the
+// (eq. 6.26), interpolates the measured joints at t_S (eq. 6.27, corrected weights, docs/errata.md), and computes the
 // seam location T_F_G = T_F_B · DGM(q(t_S)) · T_N_S · T_S_G (eq. 6.1, with T_S_G of eq. 3.12 as
 // corrected in docs/sensor.md).
 //

@@ -1,6 +1,6 @@
 // rlw/sync/trigger_log.hpp — TriggerLog: the times t_i^T at which the robot controller sent its
 // trigger packets, kept by trigger index so that a sensor result is tied to its trigger by the
-// index it carries, never by its arrival time (thesis 6.5.1; ERRATA notes on section 6.5).
+// index it carries, never by its arrival time (thesis 6.5.1; docs/errata.md, section 6.5).
 //
 // A fixed ring indexed by trigger index modulo the capacity; each slot remembers which index it
 // holds, so an index that was overwritten (too old) or never sent is recognised, not mistaken

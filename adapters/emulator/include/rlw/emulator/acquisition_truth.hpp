@@ -1,5 +1,5 @@
 // rlw/emulator/acquisition_truth.hpp — AcquisitionTruth: what really happened in one image of the
-// emulated sensor, for tests and conformance to score against (GUIDE, "The emulated cell": known
+// emulated sensor, for tests and conformance to score against (docs/emulator.md: known
 // truth; thesis 6.5.1: the trigger time t_T and the true acquisition time t_S of image i).
 #pragma once
 

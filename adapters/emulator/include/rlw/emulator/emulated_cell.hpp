@@ -1,5 +1,5 @@
 // rlw/emulator/emulated_cell.hpp — EmulatedCell: the deterministic emulated welding cell, the
-// reference every adapter is measured against (GUIDE, "The emulated cell"; thesis 2.3, 3.5.4).
+// reference every adapter is measured against (docs/emulator.md; thesis 2.3, 3.5.4).
 //
 // It owns the cell's parts and steps them together, one 4 ms controller cycle at a time, on its
 // SimulatedClock: the robot (EmulatedRobot: setpoint generator, joint controller and elastic links,

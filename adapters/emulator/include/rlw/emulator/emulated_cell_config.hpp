@@ -1,7 +1,7 @@
 // rlw/emulator/emulated_cell_config.hpp — EmulatedCellConfig: everything that makes one emulated
 // cell: the arm and its actual geometry (thesis 3.5.3), the elasticity of its links (6.5.2), the
 // laser and sensor tools as mounted (table 5.2), the seams of the scene (3.5.1, 5.4), the sensor
-// (3.5.2, 6.5.1), the clock's time_scale (GUIDE, "Time"), the seed, the joint controller, the motion
+// (3.5.2, 6.5.1), the clock's time_scale (docs/conventions.md, "Time"), the seed, the joint controller, the motion
 // controller and the sizes of the streams.
 #pragma once
 

@@ -1,5 +1,5 @@
 // rlw/emulator/simulated_clock.hpp — SimulatedClock: the emulated controller's monotonic clock
-// (GUIDE, "Time"), counted in whole controller cycles.
+// (docs/conventions.md, "Time"), counted in whole controller cycles.
 //
 // Deterministic and thread-free: simulated time only moves when the emulated cell steps it, one
 // whole cycle at a time, inside a call. The time_scale says how the steps relate to the wall clock:

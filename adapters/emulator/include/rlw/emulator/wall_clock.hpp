@@ -1,5 +1,5 @@
 // rlw/emulator/wall_clock.hpp — WallClock: the host's clock that a simulated clock with a positive
-// time_scale follows (GUIDE, "Time"). The emulated cell uses the steady clock; a test passes a clock
+// time_scale follows (docs/conventions.md, "Time"). The emulated cell uses the steady clock; a test passes a clock
 // of its own, so that runs at time_scale > 0 are as deterministic as those at 0.
 #pragma once
 

@@ -1,5 +1,5 @@
 // rlw/emulator/weld_sample.hpp — WeldSample: one 4 ms entry of the emulated laser's weld record:
-// where the laser's focal point really was while the laser fired (GUIDE, "The emulated cell";
+// where the laser's focal point really was while the laser fired (docs/emulator.md;
 // thesis 3.5.4: the actual location from the measured joints through the actual robot model).
 #pragma once
 
