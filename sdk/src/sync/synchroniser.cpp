@@ -85,7 +85,7 @@ Synchroniser::Attempt Synchroniser::attempt(const Pending& result, SeamObservati
     case BracketOutcome::kTooEarly: drop(SyncDropReason::kSamplesGone); return Attempt::kDropped;
   }
   triggers_.take(result.trigger_index, t_trigger);
-  if (!result.features.onsheet) {
+  if (!result.features.onsheet && !config_.place_offsheet) {
     drop(SyncDropReason::kOffsheet);
     return Attempt::kDropped;
   }
@@ -94,8 +94,9 @@ Synchroniser::Attempt Synchroniser::attempt(const Pending& result, SeamObservati
   out.t_sensor_ns = t_sensor;
   out.q_measured_rad = q;
   out.features = result.features;
-  out.T_F_S = T_F_B_ * dgm(geometry_, q) * T_N_S_;
-  out.T_F_G = out.T_F_S * seamPoseInSensor(result.features, sensor_);  // eq. 6.1
+  out.T_F_S = T_F_B_ * (model_ ? model_->dgm(q) : dgm(geometry_, q)) * T_N_S_;
+  out.T_F_G = result.features.onsheet ? out.T_F_S * seamPoseInSensor(result.features, sensor_)  // eq. 6.1
+                                      : out.T_F_S;
   ++placed_;
   return Attempt::kPlaced;
 }

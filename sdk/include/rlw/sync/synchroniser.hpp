@@ -14,6 +14,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,7 @@
 #include "rlw/interfaces/joint_sample.hpp"
 #include "rlw/interfaces/sensor_result.hpp"
 #include "rlw/interfaces/trigger_event.hpp"
+#include "rlw/kinematics/actual_robot_model.hpp"
 #include "rlw/kinematics/robot_spec.hpp"
 #include "rlw/motion/frame.hpp"
 #include "rlw/motion/tool.hpp"
@@ -51,6 +53,9 @@ struct SynchroniserConfig {
   std::size_t joint_capacity = 500;    ///< joint samples kept (2 s at 4 ms)
   std::size_t trigger_capacity = 400;  ///< triggers kept (2 s at 200 Hz)
   std::size_t pending_capacity = 64;   ///< results waiting for the joint stream
+  /// Place off-sheet results too (features.onsheet false, T_F_G = T_F_S) instead of dropping them,
+  /// for a consumer that accounts for every result itself (a seam tracker, rlw/tracking).
+  bool place_offsheet = false;
 
   Status validate() const noexcept;
 };
@@ -63,7 +68,7 @@ struct SeamObservation {
   JointVector q_measured_rad = JointVector::Zero();  ///< q_m(t_S), interpolated
   SensorFeatures features;
   Pose T_F_S;                     ///< the sensor frame at t_S (nominal model)
-  Pose T_F_G;                     ///< the seam location (eq. 6.1)
+  Pose T_F_G;                     ///< the seam location (eq. 6.1); T_F_S for an off-sheet result
 };
 
 class Synchroniser {
@@ -82,6 +87,10 @@ class Synchroniser {
   /// observations and returns how many. Results that cannot be placed are dropped and counted.
   std::size_t placeReady(std::span<SeamObservation> out) noexcept;
   void setDelay(Nanoseconds delay_ns) noexcept { config_.delay_ns = delay_ns; }
+  /// Computes T_F_S from the joints with this model's DGM instead of the nominal one: an
+  /// identified model, the one a controller with the first-order IGM correction uses
+  /// (rlw/kinematics/first_order_igm_correction.hpp). Allocation-free; not during placeReady().
+  void useModel(const ActualRobotModel& model) noexcept { model_ = model; }
   Nanoseconds delay() const noexcept { return config_.delay_ns; }
 
   std::size_t placedCount() const noexcept { return placed_; }
@@ -101,6 +110,7 @@ class Synchroniser {
   void drop(SyncDropReason reason) noexcept { ++dropped_[static_cast<std::size_t>(reason)]; }
 
   RobotGeometry geometry_;
+  std::optional<ActualRobotModel> model_;
   Pose T_N_S_;
   Pose T_F_B_;
   LaserLineSensorSpec sensor_;
