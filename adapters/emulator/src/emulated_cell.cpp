@@ -4,6 +4,8 @@
 
 #include <utility>
 
+#include "rlw/kinematics/first_order_igm_correction.hpp"
+
 namespace rlw {
 namespace {
 
@@ -15,8 +17,19 @@ constexpr Nanoseconds kLongestSleepNs = 3'600'000'000'000;
 Result<std::unique_ptr<EmulatedCell>> EmulatedCell::create(const EmulatedCellConfig& config,
                                                            WallClock& wall) {
   if (Status valid = config.validate(); !valid.ok()) return valid.error();
+  // With the IGM correction the generator works in the nominal model's joints: it starts where it
+  // must believe the arm at q_initial to be.
+  JointVector q_generator = config.q_initial_rad;
+  if (config.identified_model) {
+    const Result<FirstOrderIgmCorrection> correction =
+        FirstOrderIgmCorrection::create(config.robot, *config.identified_model);
+    if (!correction.ok()) return correction.error();
+    const Result<JointVector> q = correction->uncorrect(config.q_initial_rad);
+    if (!q.ok()) return q.error();
+    q_generator = *q;
+  }
   Result<std::unique_ptr<MotionController>> motion =
-      MotionController::create(config.robot, config.motion, config.q_initial_rad);
+      MotionController::create(config.robot, config.motion, q_generator);
   if (!motion.ok()) return motion.error();
   const Result<SimulatedClock> clock =
       SimulatedClock::create(config.motion.cycle_ns, config.time_scale, wall);

@@ -23,16 +23,24 @@ EmulatedRobot::EmulatedRobot(EmulatedCell& cell, const EmulatedCellConfig& confi
       motion_(std::move(motion)),
       servo_(config.joint_controller, config.elasticity, config.motion.cycle_ns, config.q_initial_rad),
       noise_(config.seed),
+      q_setpoint_(config.q_initial_rad),
       q_measured_rad_(config.q_initial_rad),
       qd_measured_rad_s_(JointVector::Zero()),
       samples_(std::make_unique<FixedRing<JointSample>>(config.sample_capacity)),
       triggers_(std::make_unique<FixedRing<TriggerEvent>>(config.trigger_capacity)) {
+  if (config.identified_model) {
+    Result<FirstOrderIgmCorrection> correction = FirstOrderIgmCorrection::create(config.robot, *config.identified_model);
+    if (correction.ok()) {  // the cell validated it before making the robot
+      correction_.emplace(std::move(*correction));
+      correction_delta_ = config.q_initial_rad - motion_->desiredJoints();
+    }
+  }
   cycle_triggers_.reserve(
       static_cast<std::size_t>(std::ceil(kMaxTriggerRateHz * nsToSeconds(config.motion.cycle_ns))) + 2);
   measure();
   qd_measured_rad_s_.setZero();
   JointSample first;
-  first.q_desired_rad = motion_->desiredJoints();
+  first.q_desired_rad = q_setpoint_;
   first.q_measured_rad = q_measured_rad_;
   samples_->push(first);
 }
@@ -41,8 +49,18 @@ EmulatedRobot::~EmulatedRobot() = default;
 
 // ---- the cycle ----
 
+void EmulatedRobot::correct(Setpoint& setpoint) noexcept {
+  const Result<JointVector> corrected = correction_->correct(setpoint.q_rad);
+  const JointVector delta = corrected.ok() ? JointVector(*corrected - setpoint.q_rad) : correction_delta_;
+  setpoint.q_rad += delta;
+  setpoint.qd_rad_s += (delta - correction_delta_) / nsToSeconds(cycle_ns_);
+  correction_delta_ = delta;
+}
+
 Setpoint EmulatedRobot::step(Nanoseconds t_end_ns) noexcept {
   Setpoint setpoint = motion_->cycle();
+  if (correction_) correct(setpoint);
+  q_setpoint_ = setpoint.q_rad;
   if (powered_) {
     servo_.follow(setpoint.q_rad, setpoint.qd_rad_s);
   } else {
@@ -90,7 +108,7 @@ void EmulatedRobot::emitTriggers(Nanoseconds t_end_ns) noexcept {
 void EmulatedRobot::finishPowerDown() noexcept {
   if (!power_down_pending_ || motion_->moving()) return;
   const double step = encoder_resolution_rad_;
-  const bool settled = (motion_->desiredJoints() - servo_.position()).cwiseAbs().maxCoeff() <= step &&
+  const bool settled = (q_setpoint_ - servo_.position()).cwiseAbs().maxCoeff() <= step &&
                        servo_.velocity().cwiseAbs().maxCoeff() * nsToSeconds(cycle_ns_) <= step;
   const int max_wait_cycles = static_cast<int>(1'000'000'000 / cycle_ns_);
   if (settled || ++power_down_wait_cycles_ >= max_wait_cycles) {
@@ -157,8 +175,9 @@ Result<JointVector> EmulatedRobot::here() {
 
 Result<Pose> EmulatedRobot::here(const Tool& tool, const Frame& frame) {
   cell_->catchUp();
-  // Eq. 3.33: T_F_T = T_B_F⁻¹ · T_B_N(q_m) · T_N_T, nominal models.
-  return frame.T_B_F.inverse() * dgm(spec_.geometry, q_measured_rad_) * tool.T_N_T;
+  // Eq. 3.33: T_F_T = T_B_F⁻¹ · T_B_N(q_m) · T_N_T, with the controller's model.
+  const Pose T_B_N = correction_ ? correction_->model().dgm(q_measured_rad_) : dgm(spec_.geometry, q_measured_rad_);
+  return frame.T_B_F.inverse() * T_B_N * tool.T_N_T;
 }
 
 Status EmulatedRobot::enablePower() {
@@ -186,6 +205,11 @@ Status EmulatedRobot::disablePower() {
 Status EmulatedRobot::moveJ(const JointVector& target_rad, const JointMotion& motion) {
   cell_->catchUp();
   if (Status ready = readyToMove(); !ready.ok()) return ready;
+  if (correction_) {  // the generator's joints whose correction is the target
+    const Result<JointVector> target = correction_->uncorrect(target_rad);
+    if (!target.ok()) return target.error();
+    return motion_->moveJ(*target, motion);
+  }
   return motion_->moveJ(target_rad, motion);
 }
 

@@ -346,7 +346,7 @@ Result<TrackingReport> runSeamTracking(IRobot& robot, ISensor& sensor, ILaser& l
   const Status approached = robot.moveL(first, job.laser_tool, job.frame, job.laser_approach);
   if (!approached && approached.error().kind() != ErrorKind::kInvalidArgument) return fail(approached.error());
   if (approached) {
-    if (const Status s = session.untilAtRest(0); !s) return fail(s.error());
+    if (const Status s = session.untilAtRest(job.settle_ns); !s) return fail(s.error());
   }
   if (const Status s = laserReady(laser); !s) return fail(s.error());
   if (const Status s = laser.selectStation(job.laser_station); !s) return fail(s.error());

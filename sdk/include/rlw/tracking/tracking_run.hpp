@@ -78,7 +78,8 @@ struct TrackingJob {
   /// identified model when the controller corrects its IGM with it.
   std::optional<ActualRobotModel> model;
   double trigger_rate_hz = 200.0;
-  /// Rest before the sensor pass starts.
+  /// Rest before the sensor pass starts, and after the laser's move to the start of the weld (the
+  /// servo and the links settle: a weld started at once begins with their transient).
   Nanoseconds settle_ns = 250'000'000;
   /// The run gives up when a motion takes longer than this.
   Nanoseconds motion_timeout_ns = 120'000'000'000;

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "rlw/core/result.hpp"
@@ -35,6 +36,10 @@ struct EmulatedCellConfig {
   ActualModelKind actual_model = ActualModelKind::kNominal;
   std::uint64_t actual_model_seed = 1;
   ActualModelMagnitudes actual_model_magnitudes;
+  /// When set, the controller corrects its IGM to first order with this identified model (thesis
+  /// 7.2; rlw/kinematics/first_order_igm_correction.hpp): every setpoint of the generator, and
+  /// IRobot::here(tool, frame) computes with this model's DGM. Empty: the nominal controller.
+  std::optional<ActualRobotModel> identified_model;
   /// The laser tool T_N_L whose origin is the focal point the weld record follows.
   Pose T_N_L = referenceLaserTool();
   /// The sensor tool T_N_S as actually mounted: where the emulated sensor looks from.

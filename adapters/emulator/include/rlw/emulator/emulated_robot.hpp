@@ -14,6 +14,10 @@
 //   5. the trigger events due in the cycle enter their stream, stamped with their exact controller
 //      times: phase and rate of the TriggerSchedule, independent of the cycle (thesis 6.5.1); the
 //      emulated controller sends at most kMaxTriggerRateHz. The cell hands them to its sensor too.
+// With EmulatedCellConfig::identified_model the generator's setpoints are corrected to first order
+// (rlw/kinematics/first_order_igm_correction.hpp) before they reach the servo, joint targets of moveJ
+// are mapped into the generator's nominal joints so that the arm arrives at them, and here(tool,
+// frame) uses the identified model.
 // Power: motion (oscillate included) is refused without it (kRefused). disablePower while moving
 // stops on the emergency ramp (StopReason kPowerLost); the emergency stop
 // (EmulatedCell::pressEmergencyStop) stops on the emergency ramp too (kEmergencyStop). In both
@@ -26,6 +30,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -33,6 +38,7 @@
 #include "rlw/emulator/emulated_cell_config.hpp"
 #include "rlw/emulator/joint_controller.hpp"
 #include "rlw/interfaces/i_robot.hpp"
+#include "rlw/kinematics/first_order_igm_correction.hpp"
 #include "rlw/motion/motion_controller.hpp"
 
 namespace rlw {
@@ -96,6 +102,10 @@ class EmulatedRobot final : public IRobot {
   void measure() noexcept;
   /// The triggers due before `t_end_ns`.
   void emitTriggers(Nanoseconds t_end_ns) noexcept;
+  /// With the IGM correction: the setpoint's joints corrected (thesis 7.2), its velocity by the
+  /// correction's change over the cycle. Where the correction cannot be computed, the last one is
+  /// kept.
+  void correct(Setpoint& setpoint) noexcept;
 
   EmulatedCell* cell_;
   RobotSpec spec_;
@@ -104,12 +114,15 @@ class EmulatedRobot final : public IRobot {
   double encoder_resolution_rad_;
   std::unique_ptr<MotionController> motion_;
   JointController servo_;
+  std::optional<FirstOrderIgmCorrection> correction_;
+  JointVector correction_delta_ = JointVector::Zero();  ///< q_c − q_n of the last setpoint
   Random noise_;
   bool powered_ = false;
   bool emergency_stop_ = false;
   bool power_down_pending_ = false;
   int power_down_wait_cycles_ = 0;
   std::uint64_t cycle_ = 0;
+  JointVector q_setpoint_;  ///< the last setpoint the servo was given
   JointVector q_measured_rad_;
   JointVector qd_measured_rad_s_;
   std::unique_ptr<emulator_detail::FixedRing<JointSample>> samples_;
