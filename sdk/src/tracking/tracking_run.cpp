@@ -79,7 +79,10 @@ class TrackingSession {
     for (;;) {
       const Result<std::size_t> n = robot_.drainJointSamples(joints_);
       if (!n.ok()) return n.error();
-      for (std::size_t i = 0; i < *n; ++i) sync_.addJointSample(joints_[i]);
+      for (std::size_t i = 0; i < *n; ++i) {
+        sync_.addJointSample(joints_[i]);
+        watchJoints(joints_[i]);
+      }
       if (*n < joints_.size()) break;
     }
     for (;;) {
@@ -210,10 +213,25 @@ class TrackingSession {
   }
 
   void setCapacity(std::size_t capacity) { capacity_ = capacity; }
+  void setLimits(const JointLimits& limits) { limits_ = limits; }
   std::vector<PathPoint>& pending() { return pending_; }
   bool closed() const { return closed_; }
 
  private:
+  /// The desired joint velocity's change over consecutive cycles against the acceleration limits.
+  void watchJoints(const JointSample& sample) {
+    if (have_previous_ && sample.cycle == previous_.cycle + 1) {
+      const double dt = nsToSeconds(sample.t_ns - previous_.t_ns);
+      for (int j = 0; j < kJointCount; ++j) {
+        const double ratio = std::abs(sample.qd_desired_rad_s[j] - previous_.qd_desired_rad_s[j]) /
+                             (limits_.max_acceleration_rad_s2[j] * dt);
+        report_.max_joint_acceleration_ratio = std::max(report_.max_joint_acceleration_ratio, ratio);
+      }
+    }
+    previous_ = sample;
+    have_previous_ = true;
+  }
+
   void refuse() {
     closed_ = true;
     report_.path_points_refused += pending_.size();
@@ -236,6 +254,9 @@ class TrackingSession {
   std::array<PathPoint, 64> points_{};
   std::vector<PathPoint> pending_;
   std::size_t capacity_ = 0;
+  JointLimits limits_;
+  JointSample previous_{};
+  bool have_previous_ = false;
   bool welding_ = false;
   bool closed_ = false;
 };
@@ -277,6 +298,7 @@ Result<TrackingReport> runSeamTracking(IRobot& robot, ISensor& sensor, ILaser& l
   report.look_ahead_mm = lookAheadDistance(setup.T_N_S, setup.T_N_L);
   TrackingSession session(robot, sensor, laser, clock, tracker, job, *sync, info->cycle_time_ns, report);
   session.setCapacity(info->trajectory_capacity);
+  session.setLimits(info->spec.limits);
   const SeamModel& nominal = *job.nominal;
 
   // To the start of the nominal trajectory with the sensor tool, at rest.

@@ -113,6 +113,10 @@ struct TrackingReport {
   /// The smallest reach of the appended path ahead of the laser while welding (tracker's view).
   double min_reach_ahead_mm = 0.0;
   double look_ahead_mm = 0.0;  ///< l of eq. 6.32
+  /// The largest change of a desired joint velocity from one cycle to the next, as a fraction of
+  /// what the joint's acceleration limit allows in a cycle (q̈_max · T_s), over the whole run: at
+  /// most 1 for a motion that starts and stops smoothly.
+  double max_joint_acceleration_ratio = 0.0;
   std::vector<TrackedObservation> observations;  ///< with keep_observations
 
   double durationS() const noexcept { return nsToSeconds(t_end_ns - t_start_ns); }
