@@ -21,7 +21,7 @@ TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
   const auto json = parseJson(o.out);
   const auto& f = json.fields();
   EXPECT_EQ(f.at("verdict").string_value(), "pass");
-  EXPECT_EQ(f.at("suite_version").string_value(), "0.2.0");
+  EXPECT_EQ(f.at("suite_version").string_value(), "0.3.0");
   EXPECT_FALSE(f.at("sdk_version").string_value().empty());
   EXPECT_FALSE(f.at("git_revision").string_value().empty());
   const auto& adapters = f.at("adapters").list_value().values();
@@ -63,6 +63,35 @@ TEST(Conformance, TheCertificateGoesToTheJsonFileInstead) {
   EXPECT_EQ(json.fields().at("profiles").list_value().values(0).string_value(), "Robot.Motion");
   EXPECT_EQ(json.fields().at("checks").list_value().values_size(), 22);
   std::remove(path.c_str());
+}
+
+TEST(Conformance, TheEmulatedCellAndTheThesisTrackerPassEveryCheckOfCellTracking) {
+  const Outcome o =
+      runRlw({"conformance", "--robot", "emulator", "--sensor", "emulator", "--profile", "Cell.Tracking"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto json = parseJson(o.out);
+  const auto& f = json.fields();
+  EXPECT_EQ(f.at("verdict").string_value(), "pass");
+  const auto& checks = f.at("checks").list_value().values();
+  ASSERT_EQ(checks.size(), 5);
+  EXPECT_EQ(number(f.at("passed")), 5.0);
+  bool found_line = false;
+  for (const auto& c : checks) {
+    const auto& check = c.struct_value().fields();
+    EXPECT_EQ(check.at("verdict").string_value(), "pass") << check.at("id").string_value();
+    if (check.at("name").string_value() != "TracksTheLineWithoutRobotErrors") continue;
+    for (const auto& figure : check.at("figures").list_value().values()) {
+      const auto& fig = figure.struct_value().fields();
+      if (fig.at("name").string_value() != "lateral_error_max_mm") continue;
+      found_line = true;
+      EXPECT_EQ(number(fig.at("threshold")), 0.05);
+      EXPECT_LE(number(fig.at("value")), 0.05);
+    }
+  }
+  EXPECT_TRUE(found_line);
+  EXPECT_NE(o.err.find("PASS emulator/CellTracking.KeepsTheSensorOnTheSeam/rx90_thesis_with_emulator"),
+            std::string::npos)
+      << o.err;
 }
 
 TEST(Conformance, TheEmulatedCellPassesEveryCheckOfCellSync) {
@@ -126,7 +155,7 @@ TEST(Conformance, UnknownNamesAreUsageErrorsListingWhatIsAllowed) {
   EXPECT_EQ(profile.code, 2);
   EXPECT_EQ(
       profile.err,
-      "rlw conformance: not_found: unknown profile 'Robot.Dance'; profiles are: Robot.Motion, Cell.Sync\n");
+      "rlw conformance: not_found: unknown profile 'Robot.Dance'; profiles are: Robot.Motion, Cell.Sync, Cell.Tracking\n");
   const Outcome sensor = runRlw({"conformance", "--robot", "emulator", "--sensor", "falldorf"});
   EXPECT_EQ(sensor.code, 2);
   EXPECT_EQ(

@@ -7,8 +7,11 @@
 #include <memory>
 
 #include "rlw/conformance/cell_sync_suite.hpp"
+#include "rlw/conformance/cell_tracking_suite.hpp"
 #include "rlw/conformance/robot_motion_suite.hpp"
 #include "rlw/emulator/emulated_cell.hpp"
+#include "rlw/emulator/tracking_experiment.hpp"
+#include "rlw/tracking/thesis_seam_tracker.hpp"
 
 namespace rlw::conformance {
 namespace {
@@ -78,6 +81,46 @@ Result<CellUnderTest> makeEmulatedSyncCell(const RobotSpec& arm, const CellCondi
   return out;
 }
 
+// The emulated cell of the tracking experiments (rlw/emulator/tracking_experiment.hpp): the test seam
+// a few millimetres off its nominal place, the robot errors and the correction as asked, faults on
+// the sensor's results; the truth is the seam of the scene and the weld record.
+Result<TrackingCellUnderTest> makeEmulatedTrackingCell(const RobotSpec& arm, const TrackingCellConditions& conditions) {
+  if (conditions.seam != StandardSeam::kLine && conditions.seam != StandardSeam::kCurvedSine) {
+    return Error(ErrorKind::kUnsupported, "the emulated tracking cell offers the line and the curved sine");
+  }
+  TrackingExperiment experiment = TrackingExperiment::make(conditions.seam, TrackingMode::kRealTimeTrack);
+  experiment.robot_errors = conditions.robot_errors;
+  experiment.compensate = conditions.compensate;
+  EmulatedCellConfig config = experiment.cellConfig();
+  config.robot = arm;
+  config.sensor.faults.reorder_fraction = conditions.reorder_fraction;
+  config.sensor.faults.loss_fraction = conditions.loss_fraction;
+  Result<std::unique_ptr<EmulatedCell>> made = EmulatedCell::create(config);
+  if (!made.ok()) return made.error();
+  const std::shared_ptr<EmulatedCell> cell(std::move(*made));
+  TrackingCellUnderTest out;
+  out.robot = &cell->robot();
+  out.sensor = &cell->sensor();
+  out.laser = &cell->laser();
+  out.clock = cell.get();
+  out.job = experiment.job();
+  out.reference_config = experiment.tracker;
+  out.truth.true_seam = cell->config().seams.front();
+  out.truth.focal_points = [c = cell.get()] {
+    std::vector<FocalSample> focal;
+    for (const WeldSample& w : c->weldRecord()) focal.push_back({w.t_ns, w.focal_point_mm});
+    return focal;
+  };
+  out.owner = cell;
+  return out;
+}
+
+Result<std::unique_ptr<ISeamTracker>> makeThesisTracker(const TrackingCellUnderTest& cell) {
+  Result<std::unique_ptr<ThesisSeamTracker>> made = ThesisSeamTracker::create(cell.reference_config);
+  if (!made.ok()) return made.error();
+  return std::unique_ptr<ISeamTracker>(std::move(*made));
+}
+
 }  // namespace
 
 INSTANTIATE_TEST_SUITE_P(
@@ -93,5 +136,14 @@ INSTANTIATE_TEST_SUITE_P(emulator, CellSync,
                                                                                         conditions);
                                                           }}),
                          cellFactoryName);
+
+INSTANTIATE_TEST_SUITE_P(emulator, CellTracking,
+                         testing::Values(NamedTrackingCellFactory{"rx90", "emulator", "thesis",
+                                                                  [](const TrackingCellConditions& conditions) {
+                                                                    return makeEmulatedTrackingCell(RobotSpec::rx90(),
+                                                                                                    conditions);
+                                                                  },
+                                                                  &makeThesisTracker}),
+                         trackingFactoryName);
 
 }  // namespace rlw::conformance

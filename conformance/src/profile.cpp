@@ -14,6 +14,10 @@ constexpr Profile kProfiles[] = {
      "robot-sensor synchronisation (thesis 6.5): the delay found, the synchronised residual, lost results, "
      "free-running",
      true},
+    {"Cell.Tracking", "CellTracking",
+     "real-time seam tracking (thesis 6.6) with a tracker under test: the sensor kept on the seam, the safety rules, "
+     "a smooth stop when results stop, the weld's accuracy against the truth",
+     true},
 };
 
 }  // namespace
