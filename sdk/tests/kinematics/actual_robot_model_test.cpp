@@ -43,6 +43,27 @@ TEST(ActualRobotModel, WithZeroErrorsEqualsTheNominalDgm) {
   }
 }
 
+TEST(MdhChain, TheDgmIsTheLastOfTheFramesOfTheChain) {
+  // dgm() composes the links as matrices with the sines and cosines at once; frames() link by link
+  // as poses, by the definition of the header. They agree for every kind of error.
+  const RobotSpec spec = RobotSpec::rx90();
+  Random rng(2);
+  for (const ActualModelKind kind : {ActualModelKind::kNominal, ActualModelKind::kEncoderOffsets,
+                                     ActualModelKind::kArmLengths, ActualModelKind::kLinkAngles}) {
+    ActualModelMagnitudes large;  // errors large enough to matter: 2°, 5 mm, 2°
+    large.encoder_offset_mean_abs_rad = degToRad(2.0);
+    large.arm_length_sigma_mm = 5.0;
+    large.link_angle_sigma_rad = degToRad(2.0);
+    const MdhChain chain = ActualRobotModel::generate(spec.geometry, kind, 7, large).chain();
+    for (int i = 0; i < 500; ++i) {
+      const JointVector q = randomJointsWithinLimits(rng, spec.limits);
+      const Pose by_frames = chain.frames(q)[kJointCount];
+      ASSERT_LT(chain.dgm(q).distanceTo(by_frames), 1e-9) << toString(kind);
+      ASSERT_LT(chain.dgm(q).angleTo(by_frames), 1e-12) << toString(kind);
+    }
+  }
+}
+
 TEST(ActualRobotModel, SameSeedSameModelOtherSeedOtherModel) {
   const RobotGeometry g = RobotSpec::rx90().geometry;
   const auto a = ActualRobotModel::generate(g, ActualModelKind::kEncoderOffsets, 17);

@@ -10,6 +10,7 @@
 #include "../support/allocation_counter.hpp"
 #include "rlw/core/units.hpp"
 #include "rlw/job/reference_tools.hpp"
+#include "rlw/kinematics/actual_robot_model.hpp"
 #include "rlw/kinematics/dgm.hpp"
 #include "rlw/kinematics/igm.hpp"
 #include "rlw/sensor/laser_line_sensor_model.hpp"
@@ -97,6 +98,28 @@ TEST(Synchroniser, PlacesResultsOnTheSeamWithTheRightJoints) {
   EXPECT_LT(worst_mm, 1e-3);
   EXPECT_EQ(sync.placedCount(), 100U);
   EXPECT_EQ(sync.droppedTotal(), 0U);
+}
+
+TEST(Synchroniser, PlacesOffsheetResultsWhenAskedAndUsesTheModelItIsGiven) {
+  Fixture f;
+  SynchroniserConfig c;
+  c.place_offsheet = true;
+  Synchroniser sync = *Synchroniser::create(f.robot, f.tool, f.frame, f.spec, c);
+  const ActualRobotModel model = ActualRobotModel::generate(f.robot.geometry, ActualModelKind::kEncoderOffsets, 3);
+  sync.useModel(model);
+  for (std::uint64_t k = 0; k < 20; ++k) sync.addJointSample(f.sample(k));
+  std::vector<SeamObservation> out(4);
+  sync.addTrigger({0, 1'300'000});
+  SensorResult off;
+  off.trigger_index = 0;  // off-sheet: placed, with the sensor pose and no seam
+  sync.addResult(off);
+  ASSERT_EQ(sync.placeReady(out), 1U);
+  EXPECT_FALSE(out[0].features.onsheet);
+  EXPECT_TRUE(out[0].T_F_G.isApprox(out[0].T_F_S));
+  EXPECT_EQ(sync.droppedCount(SyncDropReason::kOffsheet), 0U);
+  // The sensor pose comes from the model's DGM of the interpolated joints, not the nominal one.
+  EXPECT_TRUE(out[0].T_F_S.isApprox(model.dgm(out[0].q_measured_rad) * f.tool.T_N_T, 1e-9, 1e-12));
+  EXPECT_GT(out[0].T_F_S.distanceTo(dgm(f.robot.geometry, out[0].q_measured_rad) * f.tool.T_N_T), 0.1);
 }
 
 TEST(Synchroniser, AWrongDelayShowsUpAsAnError) {
