@@ -54,5 +54,7 @@ extern const Command kConformanceCommand;
 extern const Command kSimMotionCommand;
 extern const Command kSimSyncCommand;
 extern const Command kSimSyncSweepCommand;
+extern const Command kSimTeachCommand;
+extern const Command kSimTrackCommand;
 
 }  // namespace rlw::cli

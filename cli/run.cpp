@@ -14,7 +14,8 @@ std::span<const Command* const> commands() {
   static const Command* const kAll[] = {&kKinFkCommand, &kKinIkCommand, &kSeamPointsCommand,
                                         &kSensorMeasureCommand, &kDemoCommand,
                                         &kConformanceCommand, &kSimMotionCommand,
-                                        &kSimSyncCommand, &kSimSyncSweepCommand};
+                                        &kSimSyncCommand, &kSimSyncSweepCommand,
+                                        &kSimTeachCommand, &kSimTrackCommand};
   return kAll;
 }
 

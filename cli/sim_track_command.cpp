@@ -1,0 +1,172 @@
+// sim_track_command.cpp — `rlw sim track`: real-time teaching then welding, or real-time tracking,
+// of a standard seam on the emulated cell (thesis 6.6.6; rlw/emulator/tracking_experiment.hpp),
+// scored by the weld record against the true seam; optionally the weld record as CSV and the errors
+// along the seam as SVG (docs/tracking.md).
+#include <fstream>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "command.hpp"
+#include "json_writer.hpp"
+#include "weld_output.hpp"
+#include "svg_plot.hpp"
+#include "rlw/emulator/tracking_experiment.hpp"
+#include "rlw/sync/synchroniser.hpp"
+
+namespace rlw::cli {
+namespace sim_track_command {
+
+constexpr std::string_view kWords = "sim track";
+
+constexpr OptionSpec kOptions[] = {
+    {"seam", true, "line, corner or curved-sine (thesis 6.6.6)"},
+    {"mode", true, "realtime-teach (teach along the nominal, then weld) or realtime-track"},
+    {"robot-errors", true, "none, encoder-offsets, arm-lengths or link-angles (default none)"},
+    {"compensate", false, "the controller's first-order IGM correction with an identified model (thesis 7.2)"},
+    {"seed", true, "seed of the emulated cell and of its actual robot model (default 1)"},
+    {"csv", true, "also write the weld record, one row per 4 ms the laser fired, to this file"},
+    {"svg", true, "also plot the lateral and focal error along the seam to this SVG file"},
+    {"json", false, "JSON output (the only form; accepted for scripts)"},
+};
+
+
+Status writeCsv(const std::string& path, const WeldScore& score) {
+  std::ofstream out(path, std::ios::binary);
+  out << "t_s,seam_at_mm,seam_x_mm,seam_y_mm,seam_z_mm,focal_x_mm,focal_y_mm,focal_z_mm,lateral_mm,focal_mm,on_seam\n";
+  const Nanoseconds t0 = score.along.empty() ? 0 : score.along.front().t_ns;
+  for (const WeldScoreSample& s : score.along) {
+    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", nsToSeconds(s.t_ns - t0), s.seam_at_mm, s.seam_point_mm.x(),
+                       s.seam_point_mm.y(), s.seam_point_mm.z(), s.focal_point_mm.x(), s.focal_point_mm.y(),
+                       s.focal_point_mm.z(), s.lateral_mm, s.focal_mm, s.on_seam ? 1 : 0);
+  }
+  out.close();
+  if (!out) return Error::format(ErrorKind::kIo, "cannot write '{}'", path);
+  return {};
+}
+
+Status writePlot(const std::string& path, const TrackingExperiment& e, const WeldScore& score) {
+  PlotSeries lateral{"lateral error (mm)", {}, {}, false};
+  PlotSeries focal{"focal error (mm)", {}, {}, false};
+  for (const WeldScoreSample& s : score.along) {
+    if (!s.on_seam) continue;
+    lateral.x.push_back(s.seam_at_mm);
+    lateral.y.push_back(s.lateral_mm);
+    focal.x.push_back(s.seam_at_mm);
+    focal.y.push_back(s.focal_mm);
+  }
+  PlotSpec plot;
+  plot.title = fmt::format("rlw sim track --seam {} --mode {}{}{}: the weld against the true seam", toString(e.seam),
+                           toString(e.mode),
+                           e.robot_errors == ActualModelKind::kNominal ? "" : fmt::format(" --robot-errors {}", toString(e.robot_errors)),
+                           e.compensate ? " --compensate" : "");
+  plot.x_label = "along the seam (mm)";
+  plot.y_label = "error (mm)";
+  plot.series = {std::move(lateral), std::move(focal)};
+  return writeSvg(path, plot);
+}
+
+int run(const Arguments& args, Io& io) {
+  const auto seam_name = args.value("seam");
+  const auto mode_name = args.value("mode");
+  if (!seam_name || !mode_name) {
+    return reportError(io, kWords,
+                       Error(ErrorKind::kInvalidArgument,
+                             "--seam line|corner|curved-sine and --mode realtime-teach|realtime-track are required"),
+                       true);
+  }
+  const Result<StandardSeam> seam = standardSeamFromName(*seam_name);
+  if (!seam.ok() ||
+      (*seam != StandardSeam::kLine && *seam != StandardSeam::kCorner && *seam != StandardSeam::kCurvedSine)) {
+    return reportError(
+        io, kWords,
+        Error::format(ErrorKind::kNotFound, "unknown seam '{}'; allowed: line, corner, curved-sine", *seam_name), true);
+  }
+  const Result<TrackingMode> mode = trackingModeFromName(*mode_name);
+  if (!mode.ok()) return reportError(io, kWords, mode.error(), true);
+  TrackingExperiment e = TrackingExperiment::make(*seam, *mode);
+  const Result<ActualModelKind> errors = robotErrorsFromName(args.value("robot-errors").value_or("none"));
+  if (!errors.ok()) return reportError(io, kWords, errors.error(), true);
+  e.robot_errors = *errors;
+  e.compensate = args.has("compensate");
+  const Result<std::uint64_t> seed = args.unsignedInteger("seed", 1);
+  if (!seed.ok()) return reportError(io, kWords, seed.error(), true);
+  e.seed = *seed;
+
+  const Result<TrackingExperimentResult> r =
+      runTrackingExperiment(e, nullptr, [&io](std::string_view line) { io.err << "rlw sim track: " << line << '\n'; });
+  if (!r.ok()) return reportError(io, kWords, r.error());
+  if (const auto csv = args.value("csv")) {
+    if (const Status s = writeCsv(*csv, r->score); !s) return reportError(io, kWords, s.error());
+  }
+  if (const auto svg = args.value("svg")) {
+    if (const Status s = writePlot(*svg, e, r->score); !s) return reportError(io, kWords, s.error());
+  }
+  const TrackingReport& report = r->report;
+  JsonWriter w;
+  w.beginObject();
+  w.key("completed").value(report.completed);
+  if (report.error) {
+    writeError(w, *report.error);
+  }
+  w.key("seam").value(toString(e.seam));
+  w.key("mode").value(toString(e.mode));
+  w.key("robot_errors").value(robotErrorsName(e.robot_errors));
+  w.key("compensate").value(e.compensate);
+  w.key("points").value(static_cast<std::uint64_t>(report.path_points_appended));
+  writeErrorStatistics(w, "lateral_error_mm", r->score.lateral);
+  writeErrorStatistics(w, "focal_error_mm", r->score.focal);
+  w.key("duration_s").value(report.durationS());
+  w.key("length_welded_mm").value(r->score.length_welded_mm);
+  w.key("seam_length_mm").value(r->score.seam_length_mm);
+  w.key("results").value(static_cast<std::uint64_t>(report.results));
+  w.key("dropped").beginObject();
+  for (std::size_t i = 0; i < kSyncDropReasonCount; ++i) {
+    if (report.sync_dropped[i] == 0) continue;
+    w.key(fmt::format("sync_{}", toString(static_cast<SyncDropReason>(i)))).value(static_cast<std::uint64_t>(report.sync_dropped[i]));
+  }
+  for (std::size_t v = 1; v < kTrackerVerdictCount; ++v) {  // every verdict but accepted
+    const auto verdict = static_cast<TrackerVerdict>(v);
+    if (report.tracker.count(verdict) == 0) continue;
+    w.key(toString(verdict)).value(static_cast<std::uint64_t>(report.tracker.count(verdict)));
+  }
+  if (report.tracker.path_points_rejected_far > 0) {
+    w.key("path_points_too_far").value(static_cast<std::uint64_t>(report.tracker.path_points_rejected_far));
+  }
+  w.endObject();
+  w.key("accepted").value(static_cast<std::uint64_t>(report.tracker.count(TrackerVerdict::kAccepted)));
+  w.key("min_reach_ahead_mm").value(report.min_reach_ahead_mm);
+  w.key("seed").value(e.seed);
+  w.endObject();
+  io.out << w.str() << '\n';
+  return report.error ? kExitFailed : kExitOk;
+}
+
+}  // namespace sim_track_command
+
+const Command kSimTrackCommand = {
+    "sim track",
+    "real-time teaching or tracking of a standard seam (thesis 6.6.6) on the emulated cell, scored by the weld",
+    "rlw sim track --seam line|corner|curved-sine --mode realtime-teach|realtime-track\n"
+    "              [--robot-errors none|encoder-offsets|arm-lengths|link-angles] [--compensate] [--seed N]\n"
+    "              [--csv FILE] [--svg FILE] [--json]",
+    "Runs the real-time experiments of thesis 6.6.6 on the emulated RX90 (docs/tracking.md). The\n"
+    "product lies 1 mm to the side, 0.5 mm low and turned 0.3 deg from its nominal place; the nominal\n"
+    "trajectory is the seam at the nominal place. realtime-teach: the sensor tool follows the nominal\n"
+    "trajectory while the seam is measured and filtered, then the laser welds the taught path;\n"
+    "realtime-track: the sensor measures 55 mm ahead of the laser, the orientation is corrected to keep\n"
+    "it on the nominal trajectory, and the laser welds what was measured at once. Table 6.1/6.2: the\n"
+    "line at 100 mm/s adding a location every 10 mm, the corner at 30 and the curved sine at 50 mm/s\n"
+    "every 3 mm. --compensate: the controller corrects its IGM with the actual model less 10 % of its\n"
+    "errors (thesis 7.2). Scored by where the laser really fired (the weld record) against the true\n"
+    "seam. Progress on standard error; prints {\"completed\":..,\"points\":N,\"lateral_error_mm\":{\"max\":..,\n"
+    "\"rms\":..,\"p95\":..},\"focal_error_mm\":{..},\"duration_s\":..,\"length_welded_mm\":..,\n"
+    "\"seam_length_mm\":..,\"results\":..,\"dropped\":{reason:N,..},\"accepted\":..,...}: duration_s the\n"
+    "simulated process time from the sensor pass to the end of the weld, points the path points\n"
+    "appended. --csv writes t_s,seam_at_mm,seam_x_mm..seam_z_mm,focal_x_mm..focal_z_mm,lateral_mm,\n"
+    "focal_mm,on_seam per 4 ms the laser fired (in B); --svg plots lateral_mm and focal_mm against\n"
+    "seam_at_mm. A run that fails midway prints its figures with \"error\" and exits 1.",
+    sim_track_command::kOptions,
+    sim_track_command::run};
+
+}  // namespace rlw::cli
