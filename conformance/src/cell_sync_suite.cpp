@@ -5,36 +5,12 @@
 
 #include <fmt/format.h>
 
+#include "cell_recording.hpp"
 #include "rlw/conformance/cell_sync_checks.hpp"
 #include "rlw/conformance/figure_recorder.hpp"
 #include "rlw/conformance/robot_motion_suite.hpp"
 
 namespace rlw::conformance {
-namespace {
-
-// Records, once per test, the robot and the sensor adapter a cell reports.
-Status recordCell(const NamedCellFactory& param, const CellUnderTest& cell) {
-  const std::string id = currentTestId();
-  if (FigureRecorder::instance().sensor(id)) return {};
-  const Result<RobotInfo> robot = cell.robot->info();
-  if (!robot.ok())
-    return Error::format(robot.error().kind(), "IRobot::info failed: {}", robot.error().message());
-  const Result<SensorInfo> sensor = cell.sensor->info();
-  if (!sensor.ok()) {
-    return Error::format(sensor.error().kind(), "ISensor::info failed: {}", sensor.error().message());
-  }
-  const std::string suite = testing::UnitTest::GetInstance()->current_test_info()->test_suite_name();
-  FigureRecorder::instance().recordAdapter(
-      id, AdapterReport{suite.substr(0, suite.find('/')), param.robot, robot->adapter_name,
-                        robot->adapter_version, robot->spec.name});
-  FigureRecorder::instance().recordSensor(
-      id, SensorReport{param.sensor, sensor->adapter_name, sensor->adapter_version});
-  testing::Test::RecordProperty("adapter_version", robot->adapter_version);
-  testing::Test::RecordProperty("sensor_version", sensor->adapter_version);
-  return {};
-}
-
-}  // namespace
 
 CellFactory CellSync::factory() const {
   const NamedCellFactory& param = GetParam();
@@ -44,7 +20,9 @@ CellFactory CellSync::factory() const {
     if (made->robot == nullptr || made->sensor == nullptr || made->clock == nullptr) {
       return Error(ErrorKind::kInternal, "the cell factory gave no robot, sensor or clock");
     }
-    if (const Status recorded = recordCell(param, *made); !recorded) return recorded.error();
+    if (const Status recorded = recordCellAdapters(param.robot, param.sensor, *made->robot, *made->sensor); !recorded) {
+      return recorded.error();
+    }
     return made;
   };
 }

@@ -4,33 +4,12 @@
 
 #include <fmt/format.h>
 
+#include "cell_recording.hpp"
 #include "rlw/conformance/cell_tracking_checks.hpp"
 #include "rlw/conformance/figure_recorder.hpp"
 #include "rlw/conformance/robot_motion_suite.hpp"
 
 namespace rlw::conformance {
-namespace {
-
-// Records, once per test, the robot and the sensor adapter a cell reports, and the tracker.
-Status recordTrackingCell(const NamedTrackingCellFactory& param, const TrackingCellUnderTest& cell) {
-  const std::string id = currentTestId();
-  if (FigureRecorder::instance().sensor(id)) return {};
-  const Result<RobotInfo> robot = cell.robot->info();
-  if (!robot.ok()) return Error::format(robot.error().kind(), "IRobot::info failed: {}", robot.error().message());
-  const Result<SensorInfo> sensor = cell.sensor->info();
-  if (!sensor.ok()) return Error::format(sensor.error().kind(), "ISensor::info failed: {}", sensor.error().message());
-  const std::string suite = testing::UnitTest::GetInstance()->current_test_info()->test_suite_name();
-  FigureRecorder::instance().recordAdapter(
-      id, AdapterReport{suite.substr(0, suite.find('/')), param.robot, robot->adapter_name, robot->adapter_version,
-                        robot->spec.name});
-  FigureRecorder::instance().recordSensor(id, SensorReport{param.sensor, sensor->adapter_name, sensor->adapter_version});
-  testing::Test::RecordProperty("adapter_version", robot->adapter_version);
-  testing::Test::RecordProperty("sensor_version", sensor->adapter_version);
-  testing::Test::RecordProperty("tracker", param.tracker);
-  return {};
-}
-
-}  // namespace
 
 TrackingCellFactory CellTracking::cells() const {
   const NamedTrackingCellFactory& param = GetParam();
@@ -41,7 +20,10 @@ TrackingCellFactory CellTracking::cells() const {
         !made->job.nominal) {
       return Error(ErrorKind::kInternal, "the tracking cell factory gave no robot, sensor, laser, clock or nominal seam");
     }
-    if (const Status recorded = recordTrackingCell(param, *made); !recorded) return recorded.error();
+    if (const Status recorded = recordCellAdapters(param.robot, param.sensor, *made->robot, *made->sensor); !recorded) {
+      return recorded.error();
+    }
+    testing::Test::RecordProperty("tracker", param.tracker);
     return made;
   };
 }

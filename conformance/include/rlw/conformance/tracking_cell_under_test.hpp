@@ -1,6 +1,6 @@
 // rlw/conformance/tracking_cell_under_test.hpp — how the abstract suite Cell.Tracking (thesis 6.6)
 // gets a cell to weld on and the seam tracker to certify: TrackingCellUnderTest, its factory, and
-// the tracker factory (GUIDE, "Conformance": suites parameterised by factories; docs/conformance.md).
+// the tracker factory (suites parameterised by factories; docs/conformance.md).
 //
 // A tracking cell is a robot with a seam sensor and a laser on its flange and a seam in reach. The
 // suite reaches it through the interfaces only — IRobot, ISensor, ILaser, IClock — plus what the

@@ -1,5 +1,5 @@
 // rlw/tracking/weld_score.hpp — scoring a weld by where the laser really fired: the actual focal
-// point while firing against the true seam (GUIDE, "The emulated cell": the score comes from the
+// point while firing against the true seam (the emulated cell's truth: the score comes from the
 // truth, never from what the tracker believes; thesis 5.6, 6.6.6).
 //
 // Each focal point is projected on the true seam (closest_point.hpp); in the seam frame G there,
