@@ -15,45 +15,37 @@ namespace sim_teach_command {
 
 constexpr std::string_view kWords = "sim teach";
 
+/// The seams of the thesis' teaching simulations (5.4): corner, sine, curved.
+Result<StandardSeam> teachingSeamFromName(std::string_view name) {
+  const Result<StandardSeam> seam = standardSeamFromName(name);
+  if (seam.ok() && (*seam == StandardSeam::kCorner || *seam == StandardSeam::kSine || *seam == StandardSeam::kCurved)) {
+    return seam;
+  }
+  return Error::format(ErrorKind::kNotFound, "unknown seam '{}' for teaching; allowed: corner, sine, curved", name);
+}
+
 constexpr OptionSpec kOptions[] = {
-    {"seam", true, "corner, sine or curved (thesis 5.4)"},
-    {"algorithm", true, "tractrix or polyfit (thesis 5.3, table 5.2's parameters)"},
-    {"robot-errors", true, "none, encoder-offsets, arm-lengths or link-angles (thesis 5.6.3; default none)"},
-    {"tool-error", true, "none, sensor-position (0.2 mm) or sensor-orientation (5 deg) (thesis 5.6.2; default none)"},
-    {"seed", true, "seed of the emulated cell and of its actual robot model (default 1)"},
-    {"json", false, "JSON output (the only form; accepted for scripts)"},
+    OptionSpec::text("seam", "corner, sine or curved (thesis 5.4)", checkWith<teachingSeamFromName>).mandatory(),
+    OptionSpec::text("algorithm", "tractrix or polyfit (thesis 5.3, table 5.2's parameters)",
+                     checkWith<teachingAlgorithmFromName>)
+        .mandatory(),
+    OptionSpec::text("robot-errors", "none, encoder-offsets, arm-lengths or link-angles (thesis 5.6.3)",
+                     checkWith<robotErrorsFromName>)
+        .byDefault("none"),
+    OptionSpec::text("tool-error", "none, sensor-position (0.2 mm) or sensor-orientation (5 deg) (thesis 5.6.2)",
+                     checkWith<sensorToolErrorFromName>)
+        .byDefault("none"),
+    OptionSpec::seed("seed of the emulated cell and of its actual robot model"),
+    OptionSpec::flag("json", "JSON output (the only form; accepted for scripts)"),
 };
 
-
 int run(const Arguments& args, Io& io) {
-  const auto seam_name = args.value("seam");
-  const auto algorithm_name = args.value("algorithm");
-  if (!seam_name || !algorithm_name) {
-    return reportError(io, kWords,
-                       Error(ErrorKind::kInvalidArgument,
-                             "--seam corner|sine|curved and --algorithm tractrix|polyfit are required"),
-                       true);
-  }
   TeachingExperiment e;
-  const Result<StandardSeam> seam = standardSeamFromName(*seam_name);
-  if (!seam.ok() || (*seam != StandardSeam::kCorner && *seam != StandardSeam::kSine && *seam != StandardSeam::kCurved)) {
-    return reportError(io, kWords,
-                       Error::format(ErrorKind::kNotFound, "unknown seam '{}'; allowed: corner, sine, curved", *seam_name),
-                       true);
-  }
-  e.seam = *seam;
-  const Result<TeachingAlgorithm> algorithm = teachingAlgorithmFromName(*algorithm_name);
-  if (!algorithm.ok()) return reportError(io, kWords, algorithm.error(), true);
-  e.algorithm = *algorithm;
-  const Result<ActualModelKind> errors = robotErrorsFromName(args.value("robot-errors").value_or("none"));
-  if (!errors.ok()) return reportError(io, kWords, errors.error(), true);
-  e.robot_errors = *errors;
-  const Result<SensorToolError> tool_error = sensorToolErrorFromName(args.value("tool-error").value_or("none"));
-  if (!tool_error.ok()) return reportError(io, kWords, tool_error.error(), true);
-  e.tool_error = *tool_error;
-  const Result<std::uint64_t> seed = args.unsignedInteger("seed", 1);
-  if (!seed.ok()) return reportError(io, kWords, seed.error(), true);
-  e.seed = *seed;
+  e.seam = *teachingSeamFromName(*args.value("seam"));  // checked by the option layer
+  e.algorithm = *teachingAlgorithmFromName(*args.value("algorithm"));
+  e.robot_errors = *robotErrorsFromName(*args.value("robot-errors"));
+  e.tool_error = *sensorToolErrorFromName(*args.value("tool-error"));
+  e.seed = args.integer("seed");
 
   const Result<TeachingExperimentResult> r =
       runTeachingExperiment(e, [&io](std::string_view line) { io.err << "rlw sim teach: " << line << '\n'; });
@@ -63,9 +55,10 @@ int run(const Arguments& args, Io& io) {
     w.key("completed").value(false);
     writeError(w, r.error());
     w.endObject();
-    io.out << w.str() << '\n';
+    if (!printLine(io, w.str())) return kExitFailed;
     return reportError(io, kWords, r.error());
   }
+  if (const Status scored = requireScored(r->score); !scored) return reportError(io, kWords, scored.error());
   w.key("completed").value(true);
   w.key("seam").value(toString(e.seam));
   w.key("algorithm").value(toString(e.algorithm));
@@ -78,7 +71,7 @@ int run(const Arguments& args, Io& io) {
   w.key("duration_s").value(r->duration_s);
   w.key("seed").value(e.seed);
   w.endObject();
-  io.out << w.str() << '\n';
+  printLine(io, w.str());
   return kExitOk;
 }
 

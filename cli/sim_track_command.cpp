@@ -2,7 +2,7 @@
 // of a standard seam on the emulated cell (thesis 6.6.6; rlw/emulator/tracking_experiment.hpp),
 // scored by the weld record against the true seam; optionally the weld record as CSV and the errors
 // along the seam as SVG (docs/tracking.md).
-#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <fmt/format.h>
@@ -19,33 +19,44 @@ namespace sim_track_command {
 
 constexpr std::string_view kWords = "sim track";
 
-constexpr OptionSpec kOptions[] = {
-    {"seam", true, "line, corner or curved-sine (thesis 6.6.6)"},
-    {"mode", true, "realtime-teach (teach along the nominal, then weld) or realtime-track"},
-    {"robot-errors", true, "none, encoder-offsets, arm-lengths or link-angles (default none)"},
-    {"compensate", false, "the controller's first-order IGM correction with an identified model (thesis 7.2)"},
-    {"seed", true, "seed of the emulated cell and of its actual robot model (default 1)"},
-    {"csv", true, "also write the weld record, one row per 4 ms the laser fired, to this file"},
-    {"svg", true, "also plot the lateral and focal error along the seam to this SVG file"},
-    {"json", false, "JSON output (the only form; accepted for scripts)"},
-};
-
-
-Status writeCsv(const std::string& path, const WeldScore& score) {
-  std::ofstream out(path, std::ios::binary);
-  out << "t_s,seam_at_mm,seam_x_mm,seam_y_mm,seam_z_mm,focal_x_mm,focal_y_mm,focal_z_mm,lateral_mm,focal_mm,on_seam\n";
-  const Nanoseconds t0 = score.along.empty() ? 0 : score.along.front().t_ns;
-  for (const WeldScoreSample& s : score.along) {
-    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", nsToSeconds(s.t_ns - t0), s.seam_at_mm, s.seam_point_mm.x(),
-                       s.seam_point_mm.y(), s.seam_point_mm.z(), s.focal_point_mm.x(), s.focal_point_mm.y(),
-                       s.focal_point_mm.z(), s.lateral_mm, s.focal_mm, s.on_seam ? 1 : 0);
+/// The seams of the thesis' real-time experiments (6.6.6): line, corner, curved-sine.
+Result<StandardSeam> trackingSeamFromName(std::string_view name) {
+  const Result<StandardSeam> seam = standardSeamFromName(name);
+  if (seam.ok() &&
+      (*seam == StandardSeam::kLine || *seam == StandardSeam::kCorner || *seam == StandardSeam::kCurvedSine)) {
+    return seam;
   }
-  out.close();
-  if (!out) return Error::format(ErrorKind::kIo, "cannot write '{}'", path);
-  return {};
+  return Error::format(ErrorKind::kNotFound, "unknown seam '{}' for tracking; allowed: line, corner, curved-sine",
+                       name);
 }
 
-Status writePlot(const std::string& path, const TrackingExperiment& e, const WeldScore& score) {
+constexpr OptionSpec kOptions[] = {
+    OptionSpec::text("seam", "line, corner or curved-sine (thesis 6.6.6)", checkWith<trackingSeamFromName>).mandatory(),
+    OptionSpec::text("mode", "realtime-teach (teach along the nominal, then weld) or realtime-track",
+                     checkWith<trackingModeFromName>)
+        .mandatory(),
+    OptionSpec::text("robot-errors", "none, encoder-offsets, arm-lengths or link-angles", checkWith<robotErrorsFromName>)
+        .byDefault("none"),
+    OptionSpec::flag("compensate", "the controller's first-order IGM correction with an identified model (thesis 7.2)"),
+    OptionSpec::seed("seed of the emulated cell and of its actual robot model"),
+    OptionSpec::outputFile("csv", "also write the weld record, one row per 4 ms the laser fired, to this file"),
+    OptionSpec::outputFile("svg", "also plot the lateral and focal error along the seam to this SVG file"),
+    OptionSpec::flag("json", "JSON output (the only form; accepted for scripts)"),
+};
+
+std::string csvOf(const WeldScore& score) {
+  std::string out =
+      "t_s,seam_at_mm,seam_x_mm,seam_y_mm,seam_z_mm,focal_x_mm,focal_y_mm,focal_z_mm,lateral_mm,focal_mm,on_seam\n";
+  const Nanoseconds t0 = score.along.empty() ? 0 : score.along.front().t_ns;
+  for (const WeldScoreSample& s : score.along) {
+    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{}\n", nsToSeconds(s.t_ns - t0),
+                   s.seam_at_mm, s.seam_point_mm.x(), s.seam_point_mm.y(), s.seam_point_mm.z(), s.focal_point_mm.x(),
+                   s.focal_point_mm.y(), s.focal_point_mm.z(), s.lateral_mm, s.focal_mm, s.on_seam ? 1 : 0);
+  }
+  return out;
+}
+
+Result<std::string> plotOf(const TrackingExperiment& e, const WeldScore& score) {
   PlotSeries lateral{"lateral error (mm)", {}, {}, false};
   PlotSeries focal{"focal error (mm)", {}, {}, false};
   for (const WeldScoreSample& s : score.along) {
@@ -63,44 +74,31 @@ Status writePlot(const std::string& path, const TrackingExperiment& e, const Wel
   plot.x_label = "along the seam (mm)";
   plot.y_label = "error (mm)";
   plot.series = {std::move(lateral), std::move(focal)};
-  return writeSvg(path, plot);
+  return renderSvg(plot);
 }
 
 int run(const Arguments& args, Io& io) {
-  const auto seam_name = args.value("seam");
-  const auto mode_name = args.value("mode");
-  if (!seam_name || !mode_name) {
-    return reportError(io, kWords,
-                       Error(ErrorKind::kInvalidArgument,
-                             "--seam line|corner|curved-sine and --mode realtime-teach|realtime-track are required"),
-                       true);
-  }
-  const Result<StandardSeam> seam = standardSeamFromName(*seam_name);
-  if (!seam.ok() ||
-      (*seam != StandardSeam::kLine && *seam != StandardSeam::kCorner && *seam != StandardSeam::kCurvedSine)) {
-    return reportError(
-        io, kWords,
-        Error::format(ErrorKind::kNotFound, "unknown seam '{}'; allowed: line, corner, curved-sine", *seam_name), true);
-  }
-  const Result<TrackingMode> mode = trackingModeFromName(*mode_name);
-  if (!mode.ok()) return reportError(io, kWords, mode.error(), true);
-  TrackingExperiment e = TrackingExperiment::make(*seam, *mode);
-  const Result<ActualModelKind> errors = robotErrorsFromName(args.value("robot-errors").value_or("none"));
-  if (!errors.ok()) return reportError(io, kWords, errors.error(), true);
-  e.robot_errors = *errors;
+  TrackingExperiment e = TrackingExperiment::make(*trackingSeamFromName(*args.value("seam")),  // checked
+                                                  *trackingModeFromName(*args.value("mode")));
+  e.robot_errors = *robotErrorsFromName(*args.value("robot-errors"));
   e.compensate = args.has("compensate");
-  const Result<std::uint64_t> seed = args.unsignedInteger("seed", 1);
-  if (!seed.ok()) return reportError(io, kWords, seed.error(), true);
-  e.seed = *seed;
+  e.seed = args.integer("seed");
 
   const Result<TrackingExperimentResult> r =
       runTrackingExperiment(e, nullptr, [&io](std::string_view line) { io.err << "rlw sim track: " << line << '\n'; });
   if (!r.ok()) return reportError(io, kWords, r.error());
-  if (const auto csv = args.value("csv")) {
-    if (const Status s = writeCsv(*csv, r->score); !s) return reportError(io, kWords, s.error());
+  if (const Status scored = requireScored(r->score); !scored) return reportError(io, kWords, scored.error());
+  // Both outputs are made before either is written: a plot that cannot be drawn writes nothing.
+  Result<std::string> svg = std::string();
+  if (args.has("svg")) {
+    svg = plotOf(e, r->score);
+    if (!svg.ok()) return reportError(io, kWords, svg.error());
   }
-  if (const auto svg = args.value("svg")) {
-    if (const Status s = writePlot(*svg, e, r->score); !s) return reportError(io, kWords, s.error());
+  if (args.has("csv")) {
+    if (const Status s = writeOutputFile(args, "csv", csvOf(r->score)); !s) return reportError(io, kWords, s.error());
+  }
+  if (args.has("svg")) {
+    if (const Status s = writeOutputFile(args, "svg", *svg); !s) return reportError(io, kWords, s.error());
   }
   const TrackingReport& report = r->report;
   JsonWriter w;
@@ -138,8 +136,9 @@ int run(const Arguments& args, Io& io) {
   w.key("min_reach_ahead_mm").value(report.min_reach_ahead_mm);
   w.key("seed").value(e.seed);
   w.endObject();
-  io.out << w.str() << '\n';
-  return report.error ? kExitFailed : kExitOk;
+  if (!printLine(io, w.str())) return kExitFailed;
+  if (report.error) return reportError(io, kWords, *report.error);
+  return kExitOk;
 }
 
 }  // namespace sim_track_command

@@ -25,6 +25,14 @@ void writeErrorStatistics(JsonWriter& w, std::string_view key, const ErrorStatis
   w.endObject();
 }
 
+Status requireScored(const WeldScore& score) {
+  if (score.lateral.samples > 0) return {};
+  return Error::format(ErrorKind::kInconclusive,
+                       "none of the {} focal points of the weld lies on the true seam (all beyond its ends): "
+                       "nothing to score",
+                       score.samples);
+}
+
 void writeError(JsonWriter& w, const Error& error) {
   w.key("error").beginObject();
   w.key("kind").value(toString(error.kind()));

@@ -18,6 +18,9 @@ Result<ActualModelKind> robotErrorsFromName(std::string_view name);
 std::string_view robotErrorsName(ActualModelKind kind) noexcept;
 /// `"key":{"max":..,"rms":..,"p95":..}` in mm.
 void writeErrorStatistics(JsonWriter& w, std::string_view key, const ErrorStatistics& s);
+/// kInconclusive when no focal point of the weld was on the true seam (every one beyond its ends):
+/// no figure to print, rather than zeros that would read as a perfect weld.
+Status requireScored(const WeldScore& score);
 /// `"error":{"kind":..,"message":..}`.
 void writeError(JsonWriter& w, const Error& error);
 
