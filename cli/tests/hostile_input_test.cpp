@@ -463,6 +463,28 @@ TEST(HostileSimTrack, OutputsAreCheckedBeforeTheRunAndWrittenWhole) {
   ::rmdir(dir.c_str());
 }
 
+TEST(HostileSimTeachTrack, EveryCombinationOfTheirNamesEndsWithinItsBound) {
+  // No option sets an amount of work: the seams, modes and models bound it. Every case of the
+  // figures of docs/tracking.md ends in a run of the cell (or a typed failure, exit 1), never a hang.
+  for (const std::string seam : {"line", "corner", "curved-sine"}) {
+    for (const std::string mode : {"realtime-teach", "realtime-track"}) {
+      const Outcome o = runRlw({"sim", "track", "--seam", seam, "--mode", mode, "--robot-errors", "link-angles",
+                                "--compensate"});
+      ASSERT_EQ(o.code, 0) << seam << " " << mode << ": " << o.err;
+      const auto json = parseJson(o.out);
+      EXPECT_GT(json.fields().at("lateral_error_mm").struct_value().fields().at("max").number_value(), 0.0);
+      EXPECT_LT(field(json, "duration_s"), 30.0);
+    }
+  }
+  for (const std::string seam : {"corner", "sine", "curved"}) {
+    for (const std::string tool : {"sensor-position", "sensor-orientation"}) {
+      const Outcome o = runRlw({"sim", "teach", "--seam", seam, "--algorithm", "polyfit", "--tool-error", tool});
+      ASSERT_EQ(o.code, 0) << seam << " " << tool << ": " << o.err;
+      EXPECT_LT(field(parseJson(o.out), "duration_s"), 120.0);
+    }
+  }
+}
+
 // ---------------------------------------------------------------- conformance
 
 TEST(HostileConformance, ConflictsAndEmptyNamesAreUsageErrors) {

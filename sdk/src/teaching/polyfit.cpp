@@ -32,14 +32,23 @@ Result<Pose> polyfitPrediction(std::span<const Pose> seam_locations, const Pose&
   } else {
     std::array<Eigen::Vector3d, kMaxPolynomialFitPoints> positions;
     std::array<double, kMaxPolynomialFitPoints> steps;
+    // The parameter is the chord length from the window's start: the thesis' teach step j (eq. 5.7)
+    // times Δs while the steps are equal, and still the place along the seam when one is not (the
+    // last step, shortened to end on the length: counted as a whole step it would be extrapolated
+    // by the rest of one).
     for (std::size_t j = 0; j < count; ++j) {
       positions[j] = window[j].position();
-      steps[j] = static_cast<double>(j);  // the teach step p of eq. 5.7, counted from the window's start
+      steps[j] = j == 0 ? 0.0 : steps[j - 1] + (positions[j] - positions[j - 1]).norm();
+    }
+    for (std::size_t j = 1; j < count; ++j) {
+      if (!(steps[j] > steps[j - 1])) {
+        return Error(ErrorKind::kInvalidArgument, "polyfit needs distinct seam locations: two coincide");
+      }
     }
     const int order = std::min<int>(parameters.order, static_cast<int>(count) - 1);
     const Result<PolynomialFitValue> fit =
         fitPolynomial(std::span<const Eigen::Vector3d>(positions.data(), count),
-                      std::span<const double>(steps.data(), count), order, static_cast<double>(count - 1));
+                      std::span<const double>(steps.data(), count), order, steps[count - 1]);
     if (!fit.ok()) return fit.error();
     at = fit->value;               // p(p)
     direction = fit->derivative;   // ṗ(p), eq. 5.9

@@ -134,6 +134,30 @@ TEST(Polyfit, ExtrapolatesAStraightSeamExactly) {
   EXPECT_TRUE(next->isApprox(frame * Pose::translation(14.0, 0, 0), 1e-9, 1e-9));
 }
 
+TEST(Polyfit, AShortLastStepIsNotExtrapolatedAsAWholeOne) {
+  // 32 steps of 2 mm along an arc of radius 1 m, then one of 0.2 mm (teaching's last, cut to end
+  // on the length). Counted as a 33rd whole step, the fit's end would lie about 1.8 mm further on
+  // (the sensor carried off the end of the corner seam with a tool error, `rlw sim teach`).
+  constexpr double kRadiusMm = 1000.0;
+  const auto on_arc = [&](double s_mm) {
+    const double a = s_mm / kRadiusMm;
+    return Pose(Eigen::Vector3d(kRadiusMm * std::sin(a), kRadiusMm * (1.0 - std::cos(a)), 0.0),
+                Eigen::Quaterniond(Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ())));
+  };
+  std::vector<Pose> g;
+  for (int j = 0; j <= 32; ++j) g.push_back(on_arc(2.0 * j));
+  g.push_back(on_arc(64.2));
+  PolyfitParameters p;
+  p.step_mm = 0.01;
+  const Result<Pose> next = polyfitPrediction(g, g.back(), p);
+  ASSERT_TRUE(next.ok());
+  // A quadratic in the chord length is within a few µm of the arc over the 64 mm window.
+  EXPECT_LT((next->position() - on_arc(64.21).position()).norm(), 0.005);
+  std::vector<Pose> twice = g;
+  twice.push_back(g.back());
+  EXPECT_FALSE(polyfitPrediction(twice, g.back(), p).ok());  // two that coincide: no parameter between them
+}
+
 TEST(Polyfit, OrientationFromTheFitAndTheNormalsWithKGamma) {
   // Locations along a line in the x-y plane at 30° whose frames still point along x: the predicted
   // frame turns x onto the line (eq. 5.12–5.15) and K_γ takes that share of the turn.

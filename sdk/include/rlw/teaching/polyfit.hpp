@@ -2,8 +2,10 @@
 // sensor tool location from a polynomial through the last seam locations.
 //
 // Position. The least-squares polynomial p(j) of order n through the last m + 1 positions
-// ^F P_G,j, parameterised by their teach step j (eq. 5.7–5.8; geometry/polynomial_fit.hpp), is
-// evaluated with its derivative at the current step p, and the prediction is
+// ^F P_G,j, parameterised by the chord length from the window's first — the thesis' teach step j
+// (eq. 5.7–5.8) times Δs while the steps are equal, and right when one is shorter (the last step of
+// teaching, cut to end on the length); geometry/polynomial_fit.hpp — is evaluated with its
+// derivative at the current location p, and the prediction is
 //   ^F P_S,p+1 = p(p) + Δs ṗ(p) / |ṗ(p)|                                              (eq. 5.10)
 // Orientation (eq. 5.11–5.15): r_z is the normalised mean of the window's surface normals (the z
 // axes of G_j), r_x = ṗ(p) / |ṗ(p)|, r_y = r_z × r_x / |r_z × r_x|, r_x^c = r_y × r_z, and the
