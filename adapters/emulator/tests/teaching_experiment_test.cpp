@@ -1,11 +1,17 @@
 // teaching_experiment_test.cpp — point-to-point teaching and re-teaching on the emulated cell,
 // scored by its truth (rlw/emulator/teaching_experiment.hpp, rlw/teaching/*; thesis 5.2, 5.6).
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "rlw/emulator/emulated_cell.hpp"
 #include "rlw/emulator/teaching_experiment.hpp"
 #include "rlw/job/reference_tools.hpp"
+#include "rlw/seam/closest_point.hpp"
+#include "rlw/seam/standard_seam.hpp"
 #include "rlw/teaching/point_to_point_teaching.hpp"
+#include "rlw/teaching/reteaching.hpp"
 
 namespace rlw {
 namespace {
@@ -40,6 +46,77 @@ TEST(TeachingExperiment, ASensorToolPositionErrorIsAnOffsetOfTheWeld) {
   const TeachingExperimentResult r = run(e);
   EXPECT_NEAR(r.score.lateral.rms_mm, 0.2, 0.03);
   EXPECT_NEAR(r.score.focal.rms_mm, 0.2, 0.03);
+}
+
+TEST(TeachingExperiment, AToolPositionErrorIsTaughtToTheEndOfEverySeam) {
+  // The last teach step is cut short to end on the length; polyfit once extrapolated it as a whole
+  // step and, with the sensor 0.2 mm off, carried the sensor past the end of the corner seam.
+  for (const StandardSeam seam : {StandardSeam::kCorner, StandardSeam::kSine, StandardSeam::kCurved}) {
+    for (const TeachingAlgorithm algorithm : {TeachingAlgorithm::kTractrix, TeachingAlgorithm::kPolyfit}) {
+      TeachingExperiment e;
+      e.seam = seam;
+      e.algorithm = algorithm;
+      e.tool_error = SensorToolError::kPosition;
+      const Result<TeachingExperimentResult> r = runTeachingExperiment(e);
+      ASSERT_TRUE(r.ok()) << toString(seam) << " " << toString(algorithm) << ": " << r.error().describe();
+      // Ended on its length (the polygon through the measured locations: their noise and the offset
+      // on the curves make it up to 0.1 mm longer than the true seam's stretch).
+      const double target_mm = makeStandardSeam(seam, StandardSeamParameters{})->length() - 2.0;
+      EXPECT_GE(r->taught.length_mm, target_mm - 1e-3);
+      EXPECT_LT(r->taught.length_mm, target_mm + 0.15);
+    }
+  }
+}
+
+TEST(TeachingExperiment, ASensorToolOrientationErrorMovesTheFocusByATenth) {
+  // Thesis 5.6.2: the sensor turned 5° about each axis: "position errors around 0.1 mm", here in
+  // focus (the turned diode plane measures the height off); across the seam the noise is left.
+  TeachingExperiment e;
+  e.tool_error = SensorToolError::kOrientation;
+  const TeachingExperimentResult r = run(e);
+  EXPECT_GT(r.score.focal.max_mm, 0.07);
+  EXPECT_LT(r.score.focal.max_mm, 0.15);
+  EXPECT_LT(r.score.lateral.max_mm, 0.03);
+}
+
+TEST(TeachingExperiment, EveryGeometricRobotModelStaysWithinTheThesisOrder) {
+  // Thesis 5.6.3: up to 0.1 mm (encoder offsets about 0.1, arm lengths up to 0.1, link angles up to
+  // 0.2); each well above the ideal case's noise (0.02 mm), so the model's error is what is seen.
+  for (const ActualModelKind model :
+       {ActualModelKind::kEncoderOffsets, ActualModelKind::kArmLengths, ActualModelKind::kLinkAngles}) {
+    TeachingExperiment e;
+    e.robot_errors = model;
+    const TeachingExperimentResult r = run(e);
+    EXPECT_LT(std::max(r.score.lateral.max_mm, r.score.focal.max_mm), 0.2) << toString(model);
+    EXPECT_GT(std::max(r.score.lateral.max_mm, r.score.focal.max_mm), 0.025) << toString(model);
+  }
+}
+
+TEST(Reteaching, ASensorAtTheToolMeasuresTheActualSeamAlongAnOffsetTrajectory) {
+  // Thesis 5.2.2: re-teaching along a known trajectory — here one "by hand", the true seam shifted
+  // 1 mm across and 0.5 mm up — with a sensor at the tool: every location sees the seam 1 mm to the
+  // side, and eq. 5.1 puts it back on the true seam within the sensor's noise.
+  TeachingExperiment e;
+  Result<std::unique_ptr<EmulatedCell>> cell = EmulatedCell::create(e.cellConfig());
+  ASSERT_TRUE(cell.ok());
+  const SeamModel& seam = (*cell)->config().seams.front();
+  ReteachingJob job;
+  job.tool = Tool{"sensor", referenceSensorTool()};
+  for (double s = 5.0; s <= 205.0; s += 20.0) {
+    job.locations.push_back(seam.frame(seam.locationAtArcLength(s)) * Pose::translation(0.0, 1.0, 0.5));
+  }
+  job.sensor = &(*cell)->sensor();
+  ASSERT_TRUE((*cell)->sensor().start(SensorMode::kTriggered).ok());
+  const Result<std::vector<ReteachPoint>> points = reteachSeam((*cell)->robot(), **cell, job);
+  ASSERT_TRUE(points.ok()) << points.error().describe();
+  ASSERT_EQ(points->size(), job.locations.size());
+  for (const ReteachPoint& p : *points) {
+    ASSERT_TRUE(p.features.has_value() && p.features->onsheet);
+    EXPECT_NEAR(std::abs(p.features->sy_mm), 1.0, 0.05);
+    ASSERT_TRUE(p.T_F_G.has_value());
+    ClosestPointHint hint = nearestBasePointHint(seam, p.T_F_G->position());
+    EXPECT_LT(closestPoint(seam, p.T_F_G->position(), hint).distance_mm, 0.03);
+  }
 }
 
 TEST(TeachingExperiment, EncoderOffsetsGiveATenthOfAMillimetre) {

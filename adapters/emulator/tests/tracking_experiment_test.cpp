@@ -2,6 +2,7 @@
 // the weld record (rlw/emulator/tracking_experiment.hpp, rlw/tracking/tracking_run.hpp; thesis 6.6),
 // and the first-order IGM correction of the emulated controller (thesis 7.2).
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include "rlw/job/reference_tools.hpp"
 #include "rlw/kinematics/dgm.hpp"
 #include "rlw/kinematics/first_order_igm_correction.hpp"
+#include "rlw/seam/closest_point.hpp"
 #include "rlw/tracking/thesis_seam_tracker.hpp"
 
 namespace rlw {
@@ -84,6 +86,45 @@ TEST(TrackingExperiment, TheIgmCorrectionCutsTheCurvedSineErrorOfEncoderOffsets)
   EXPECT_LT(corrected.score.lateral.max_mm, 0.1);
   EXPECT_LT(corrected.score.lateral.rms_mm, plain.score.lateral.rms_mm / 4.0);
   EXPECT_LT(corrected.score.focal.rms_mm, plain.score.focal.rms_mm / 4.0);
+}
+
+// The largest angle, over the images the sensor took on the true seam, between the laser line (y of
+// the actual sensor frame) and the square to the seam there: asin |y_S · x_G|, x_G the seam's tangent.
+double largestLineSkewDeg(EmulatedCell& cell) {
+  const SeamModel& seam = cell.config().seams.front();
+  double worst = 0.0;
+  for (const AcquisitionTruth& a : cell.acquisitions()) {
+    if (a.seam_index != 0) continue;
+    ClosestPointHint hint = nearestBasePointHint(seam, a.T_B_S_actual.position());
+    const SeamProjection at = closestPoint(seam, a.T_B_S_actual.position(), hint);
+    if (at.before_start || at.beyond_end) continue;
+    const Eigen::Vector3d y_S = a.T_B_S_actual.transformVector(Eigen::Vector3d::UnitY());
+    const Eigen::Vector3d x_G = seam.frame(at.location).transformVector(Eigen::Vector3d::UnitX());
+    worst = std::max(worst, radToDeg(std::asin(std::min(1.0, std::abs(y_S.dot(x_G))))));
+  }
+  return worst;
+}
+
+TEST(TrackingExperiment, TracksTheCornerOnlyBecauseTheEmulatedSensorSeesAtAnyAngle) {
+  // Thesis 6.6.6: the corner could not be tracked in real time. Here it can, and the reason is
+  // measured: to keep the sensor on the nominal trajectory 55 mm ahead, the correction turns the
+  // tool to the chord, so at the corner the laser line crosses the seam far from square — which the
+  // emulated sensor model measures at any angle and a real laser-line sensor does not (tracking.md).
+  Rig corner(TrackingExperiment::make(StandardSeam::kCorner, TrackingMode::kRealTimeTrack));
+  const Result<TrackingReport> report = corner.run(corner.experiment.job());
+  ASSERT_TRUE(report.ok()) << report.error().describe();
+  EXPECT_TRUE(report->completed);
+  const double corner_skew_deg = largestLineSkewDeg(*corner.cell);
+  EXPECT_GT(corner_skew_deg, 60.0);
+  EXPECT_LT(corner_skew_deg, 75.0);
+  const TrackingExperimentResult scored =
+      run(TrackingExperiment::make(StandardSeam::kCorner, TrackingMode::kRealTimeTrack));
+  EXPECT_LT(scored.score.lateral.max_mm, 0.2);
+  EXPECT_GT(scored.score.length_welded_mm, 228.0);
+  // On the line the line stays square to the seam within a few degrees.
+  Rig line(TrackingExperiment::make(StandardSeam::kLine, TrackingMode::kRealTimeTrack));
+  ASSERT_TRUE(line.run(line.experiment.job()).ok());
+  EXPECT_LT(largestLineSkewDeg(*line.cell), 5.0);
 }
 
 TEST(TrackingExperiment, IsDeterministic) {
