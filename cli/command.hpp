@@ -76,5 +76,6 @@ extern const Command kSimSyncCommand;
 extern const Command kSimSyncSweepCommand;
 extern const Command kSimTeachCommand;
 extern const Command kSimTrackCommand;
+extern const Command kServeCommand;
 
 }  // namespace rlw::cli

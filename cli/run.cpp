@@ -22,7 +22,7 @@ std::span<const Command* const> commands() {
                                         &kSensorMeasureCommand, &kDemoCommand,
                                         &kConformanceCommand, &kSimMotionCommand,
                                         &kSimSyncCommand, &kSimSyncSweepCommand,
-                                        &kSimTeachCommand, &kSimTrackCommand};
+                                        &kSimTeachCommand, &kSimTrackCommand, &kServeCommand};
   return kAll;
 }
 
