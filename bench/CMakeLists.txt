@@ -1,5 +1,5 @@
-# rlw_bench: Google Benchmark measurements of the hot paths (docs/performance.md says how to run
-# them and what they measured).
+# rlw_bench: Google Benchmark measurements of the hot paths, and of a whole emulated tracking run
+# (docs/performance.md says how to run them and what they measured).
 file(GLOB RLW_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(rlw_bench ${RLW_BENCH_SOURCES})
 target_link_libraries(rlw_bench PRIVATE rlw::sdk rlw::remote rlw::emulator OpenSSL::SSL OpenSSL::Crypto

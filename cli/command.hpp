@@ -74,6 +74,8 @@ extern const Command kConformanceCommand;
 extern const Command kSimMotionCommand;
 extern const Command kSimSyncCommand;
 extern const Command kSimSyncSweepCommand;
+extern const Command kSimTeachCommand;
+extern const Command kSimTrackCommand;
 extern const Command kServeCommand;
 
 }  // namespace rlw::cli

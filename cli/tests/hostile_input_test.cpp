@@ -385,6 +385,106 @@ TEST(HostileSimMotion, OutputsAreCheckedBeforeTheRunAndWrittenWhole) {
   ::rmdir(dir.c_str());
 }
 
+// ---------------------------------------------------------------- sim teach, sim track
+
+TEST(HostileSimTeachTrack, NamesAndSeedsAreCheckedBeforeTheWork) {
+  // Every name is checked by the option layer, against the names the SDK parses: exit 2, nothing run.
+  const std::pair<std::vector<std::string>, std::string> cases[] = {
+      {{"teach", "--algorithm", "polyfit"}, "teach: invalid_argument: option '--seam' is required"},
+      {{"teach", "--seam", "line", "--algorithm", "polyfit"},
+       "teach: not_found: --seam: unknown seam 'line' for teaching; allowed: corner, sine, curved"},
+      {{"teach", "--seam", "sine", "--algorithm", "spline"},
+       "teach: not_found: --algorithm: unknown teaching algorithm 'spline'; algorithms are: tractrix, polyfit"},
+      {{"teach", "--seam", "sine", "--algorithm", "polyfit", "--robot-errors", "nominal"},
+       "teach: not_found: --robot-errors: unknown robot errors 'nominal'; allowed: none, encoder-offsets, "
+       "arm-lengths, link-angles"},
+      {{"teach", "--seam", "sine", "--algorithm", "polyfit", "--tool-error", ""},
+       "teach: invalid_argument: option '--tool-error' has an empty value"},
+      {{"teach", "--seam", "sine", "--algorithm", "polyfit", "--seed", "-1"},
+       "teach: invalid_argument: --seed: '-1' is not an integer in [0, 18446744073709551615]"},
+      {{"teach", "--seam", "sine", "--algorithm", "polyfit", "--seed", "18446744073709551616"},
+       "teach: invalid_argument: --seed: '18446744073709551616' is not an integer"},
+      {{"teach", "--seam", "sine", "--algorithm", "polyfit", "--csv", "x.csv"}, "teach: invalid_argument: unknown option '--csv'"},
+      {{"track", "--seam", "line"}, "track: invalid_argument: option '--mode' is required"},
+      {{"track", "--seam", "sine", "--mode", "realtime-track"},
+       "track: not_found: --seam: unknown seam 'sine' for tracking; allowed: line, corner, curved-sine"},
+      {{"track", "--seam", "line", "--mode", "offline"},
+       "track: not_found: --mode: unknown tracking mode 'offline'; modes are: realtime-teach, realtime-track"},
+      {{"track", "--seam", "line", "--mode", "realtime-track", "--compensate", "yes"},
+       "track: invalid_argument: unexpected argument 'yes'"},
+      {{"track", "--seam", "line", "--mode", "realtime-track", "--seed", "1.5"},
+       "track: invalid_argument: --seed: '1.5' is not an integer"},
+      {{"track", "--seam", "line", "--mode", "realtime-track", "--seam", "corner"},
+       "track: invalid_argument: option '--seam' given twice"},
+  };
+  for (const auto& [options, message] : cases) {
+    expectUsage(runRlw(with({"sim"}, options)), "rlw sim " + message, testing::PrintToString(options));
+  }
+}
+
+TEST(HostileSimTrack, OutputsAreCheckedBeforeTheRunAndWrittenWhole) {
+  const std::string dir = testing::TempDir() + "rlw_hostile_track_" + std::to_string(::getpid());
+  ::mkdir(dir.c_str(), 0755);
+  const std::vector<std::string> line = {"sim", "track", "--seam", "line", "--mode", "realtime-track"};
+  const std::string csv = dir + "/weld.csv";
+  const std::string svg = dir + "/weld.svg";
+  expectUsage(runRlw(with(line, {"--csv", csv, "--svg", dir + "/./weld.csv"})),
+              "rlw sim track: invalid_argument: --csv and --svg name the same file", "same");
+  expectUsage(runRlw(with(line, {"--svg", ""})), "rlw sim track: invalid_argument: option '--svg' has an empty value",
+              "empty");
+  // A directory, or a directory that does not exist: exit 1 before the run (no progress, no JSON).
+  const Outcome onto_dir = runRlw(with(line, {"--csv", dir}));
+  EXPECT_EQ(onto_dir.code, 1);
+  EXPECT_EQ(onto_dir.err, "rlw sim track: io: --csv '" + dir + "' is a directory; give a file\n");
+  const Outcome nowhere = runRlw(with(line, {"--svg", dir + "/no/plot.svg"}));
+  EXPECT_EQ(nowhere.err, "rlw sim track: io: --svg '" + dir + "/no/plot.svg': cannot write it: its directory '" + dir +
+                             "/no' does not exist\n");
+  EXPECT_TRUE(nowhere.out.empty());
+  // An old file is replaced whole: the new record, and nothing else beside it (no temporary file).
+  { std::ofstream(csv) << "old\n"; }
+  const Outcome ok = runRlw(with(line, {"--csv", csv, "--svg", svg}));
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  const std::string record = readFile(csv);
+  EXPECT_EQ(record.rfind("t_s,seam_at_mm,", 0), 0U);
+  EXPECT_EQ(record.back(), '\n');
+  EXPECT_GT(lines(record).size(), 500U);
+  EXPECT_NE(readFile(svg).find("</svg>"), std::string::npos);
+  std::vector<std::string> names;
+  if (DIR* d = ::opendir(dir.c_str())) {
+    while (const dirent* e = ::readdir(d)) {
+      if (std::string(e->d_name) != "." && std::string(e->d_name) != "..") names.emplace_back(e->d_name);
+    }
+    ::closedir(d);
+  }
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"weld.csv", "weld.svg"}));
+  std::remove(csv.c_str());
+  std::remove(svg.c_str());
+  ::rmdir(dir.c_str());
+}
+
+TEST(HostileSimTeachTrack, EveryCombinationOfTheirNamesEndsWithinItsBound) {
+  // No option sets an amount of work: the seams, modes and models bound it. Every case of the
+  // figures of docs/tracking.md ends in a run of the cell (or a typed failure, exit 1), never a hang.
+  for (const std::string seam : {"line", "corner", "curved-sine"}) {
+    for (const std::string mode : {"realtime-teach", "realtime-track"}) {
+      const Outcome o = runRlw({"sim", "track", "--seam", seam, "--mode", mode, "--robot-errors", "link-angles",
+                                "--compensate"});
+      ASSERT_EQ(o.code, 0) << seam << " " << mode << ": " << o.err;
+      const auto json = parseJson(o.out);
+      EXPECT_GT(json.fields().at("lateral_error_mm").struct_value().fields().at("max").number_value(), 0.0);
+      EXPECT_LT(field(json, "duration_s"), 30.0);
+    }
+  }
+  for (const std::string seam : {"corner", "sine", "curved"}) {
+    for (const std::string tool : {"sensor-position", "sensor-orientation"}) {
+      const Outcome o = runRlw({"sim", "teach", "--seam", seam, "--algorithm", "polyfit", "--tool-error", tool});
+      ASSERT_EQ(o.code, 0) << seam << " " << tool << ": " << o.err;
+      EXPECT_LT(field(parseJson(o.out), "duration_s"), 120.0);
+    }
+  }
+}
+
 // ---------------------------------------------------------------- conformance
 
 TEST(HostileConformance, ConflictsAndEmptyNamesAreUsageErrors) {
@@ -431,6 +531,8 @@ TEST(HostileProcess, AFullStandardOutputIsAFailureForEveryCommand) {
       {"sim", "motion", "--scenario", "line"},
       {"sim", "sync"},
       {"sim", "sync-sweep", "--frequencies-hz", "1.5"},
+      {"sim", "teach", "--seam", "sine", "--algorithm", "polyfit"},
+      {"sim", "track", "--seam", "line", "--mode", "realtime-track"},
       {"conformance", "--robot", "emulator", "--sensor", "emulator", "--profile", "Cell.Sync"},
       {"--version"},
   };
@@ -450,6 +552,8 @@ TEST(HostileProcess, FilesOnAFullDeviceAreFailuresNamingTheFile) {
       {{"sim", "motion", "--scenario", "line", "--csv", "/dev/full"}, "--csv '/dev/full'"},
       {{"sim", "motion", "--scenario", "corner", "--svg", "/dev/full"}, "--svg '/dev/full'"},
       {{"sim", "sync-sweep", "--frequencies-hz", "1.5", "--svg", "/dev/full"}, "--svg '/dev/full'"},
+      {{"sim", "track", "--seam", "line", "--mode", "realtime-track", "--csv", "/dev/full"}, "--csv '/dev/full'"},
+      {{"sim", "track", "--seam", "corner", "--mode", "realtime-teach", "--svg", "/dev/full"}, "--svg '/dev/full'"},
   };
   for (const auto& [args, file] : runs) {
     const ProcessOutcome o = runTool(args);
@@ -485,6 +589,9 @@ TEST(HostileProcess, TheMostWorkTheOptionsAcceptStaysWithinAFewHundredMegabytes)
       {"seam", "points", "--seam", "curved-sine", "--spacing-mm", "0.01"},
       {"demo", "--step-mm", "0.01", "--trace"},
       {"sim", "sync", "--freq-hz", "0.1"},
+      {"sim", "teach", "--seam", "corner", "--algorithm", "tractrix", "--robot-errors", "link-angles"},
+      {"sim", "track", "--seam", "corner", "--mode", "realtime-teach", "--robot-errors", "link-angles", "--compensate",
+       "--csv", "/dev/null", "--svg", "/dev/null"},
   };
   for (const std::vector<std::string>& args : heaviest) {
     const ProcessOutcome o = runTool(args, "/dev/null", "/dev/null", 120);

@@ -219,9 +219,20 @@ Result<ConformanceReport> runConformance(const RunOptions& options) {
     }
   }
   std::vector<Profile> chosen;
-  if (options.profiles.empty()) {
+  const bool by_default = options.profiles.empty();
+  if (by_default) {
+    // Every robot profile, and every cell profile some chosen robot and sensor adapter register
+    // (the remote adapter registers no Cell.Tracking yet); one named with --profile must be there.
     for (const Profile& p : profiles()) {
-      if (!p.needs_sensor || !options.sensors.empty()) chosen.push_back(p);
+      if (!p.needs_sensor) {
+        chosen.push_back(p);
+        continue;
+      }
+      bool registered = false;
+      for (const std::string& a : options.adapters) {
+        for (const std::string& sensor : options.sensors) registered = registered || cellRegistered(p, a, sensor);
+      }
+      if (registered) chosen.push_back(p);
     }
   }
   for (const std::string& name : options.profiles) {
@@ -246,6 +257,7 @@ Result<ConformanceReport> runConformance(const RunOptions& options) {
         continue;
       }
       for (const std::string& sensor : options.sensors) {
+        if (by_default && !cellRegistered(p, a, sensor)) continue;
         if (!cellRegistered(p, a, sensor)) {
           return Error::format(
               ErrorKind::kNotFound,
