@@ -35,7 +35,13 @@ std::string_view trimmed(std::string_view text) {
   return text;
 }
 
-std::string quoted(std::string_view text) { return "'" + printableText(text) + "'"; }
+// Built in place: GCC 12's -Wrestrict misreads "'" + string + "'" once it is inlined at -O3.
+std::string quoted(std::string_view text) {
+  std::string out = printableText(text);
+  out.insert(out.begin(), '\'');
+  out.push_back('\'');
+  return out;
+}
 
 Result<double> toNumber(std::string_view text, std::string_view what) {
   text = trimmed(text);
@@ -179,8 +185,18 @@ Result<Arguments> Arguments::parse(std::span<const std::string_view> args, std::
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
     if (a.substr(0, 2) != "--") {
-      return Error::format(ErrorKind::kInvalidArgument, "unexpected argument {}; options are {}", quoted(a),
-                           allowedList(allowed));
+      const auto bare = std::find_if(allowed.begin(), allowed.end(),
+                                     [&out](const OptionSpec& o) { return o.positional && !out.has(o.name); });
+      if (bare == allowed.end()) {
+        return Error::format(ErrorKind::kInvalidArgument, "unexpected argument {}; options are {}", quoted(a),
+                             allowedList(allowed));
+      }
+      if (trimmed(a).empty()) {
+        return Error::format(ErrorKind::kInvalidArgument, "an empty argument; give {}", bare->help);
+      }
+      out.given_[std::string(bare->name)] = std::string(a);
+      out.values_[std::string(bare->name)] = std::string(a);
+      continue;
     }
     std::string_view name = a.substr(2);
     const OptionSpec* found = nullptr;

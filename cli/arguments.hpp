@@ -78,6 +78,7 @@ struct OptionSpec {
   Status (*check)(std::string_view value) = nullptr;
   bool required = false;  ///< the command cannot run without it
   bool alone = false;     ///< takes no other option (e.g. --list)
+  bool positional = false;  ///< may also be given bare, without its "--name" (`verify FILE`)
 
   static constexpr OptionSpec flag(std::string_view name, std::string_view help) {
     return {name, false, help, OptionType::kFlag};
@@ -150,6 +151,13 @@ struct OptionSpec {
   constexpr OptionSpec mandatory() const {
     OptionSpec o = *this;
     o.required = true;
+    return o;
+  }
+  /// A bare argument (not starting with "--") is this option's value, in the order such options
+  /// are declared.
+  constexpr OptionSpec orBare() const {
+    OptionSpec o = *this;
+    o.positional = true;
     return o;
   }
   constexpr OptionSpec withNothingElse() const {

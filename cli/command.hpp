@@ -71,6 +71,7 @@ extern const Command kSeamPointsCommand;
 extern const Command kSensorMeasureCommand;
 extern const Command kDemoCommand;
 extern const Command kConformanceCommand;
+extern const Command kConformanceVerifyCommand;
 extern const Command kSimMotionCommand;
 extern const Command kSimSyncCommand;
 extern const Command kSimSyncSweepCommand;

@@ -20,7 +20,7 @@ namespace rlw::cli {
 std::span<const Command* const> commands() {
   static const Command* const kAll[] = {&kKinFkCommand, &kKinIkCommand, &kSeamPointsCommand,
                                         &kSensorMeasureCommand, &kDemoCommand,
-                                        &kConformanceCommand, &kSimMotionCommand,
+                                        &kConformanceCommand, &kConformanceVerifyCommand, &kSimMotionCommand,
                                         &kSimSyncCommand, &kSimSyncSweepCommand, &kServeCommand};
   return kAll;
 }

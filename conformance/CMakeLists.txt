@@ -24,7 +24,7 @@ target_include_directories(rlw_conformance_archive
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rlw_conformance_archive
   PUBLIC rlw::sdk GTest::gtest
-  PRIVATE rlw_conformance_proto $<BUILD_INTERFACE:rlw_compile_options>)
+  PRIVATE rlw_conformance_proto OpenSSL::Crypto $<BUILD_INTERFACE:rlw_compile_options>)
 
 # The suites and the registrations are static initialisers that nothing else references, which a
 # static library would leave out of the link: whoever links them links the whole archive.

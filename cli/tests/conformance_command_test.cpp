@@ -62,6 +62,49 @@ TEST(Conformance, TheCertificateGoesToTheJsonFileInstead) {
   const auto json = parseJson(readFile(path));
   EXPECT_EQ(json.fields().at("profiles").list_value().values(0).string_value(), "Robot.Motion");
   EXPECT_EQ(json.fields().at("checks").list_value().values_size(), 26);
+  EXPECT_EQ(json.fields().at("schema").string_value(), "rlw.conformance.certificate/1");
+  const std::string date = json.fields().at("date_utc").string_value();
+  EXPECT_EQ(date.size(), 20U) << date;  // 2026-12-16T09:10:42Z
+  EXPECT_EQ(date.back(), 'Z') << date;
+  EXPECT_FALSE(json.fields().at("machine").string_value().empty());
+  EXPECT_EQ(json.fields().at("digest_sha256").string_value().size(), 64U);
+
+  // As written, it verifies; given bare or as --certificate.
+  const Outcome verified = runRlw({"conformance", "verify", path});
+  ASSERT_EQ(verified.code, 0) << verified.err;
+  const auto summary = parseJson(verified.out);
+  EXPECT_TRUE(summary.fields().at("verified").bool_value());
+  EXPECT_EQ(summary.fields().at("digest_sha256").string_value(), json.fields().at("digest_sha256").string_value());
+  EXPECT_EQ(summary.fields().at("checks").number_value(), 26.0);
+  EXPECT_EQ(runRlw({"conformance", "verify", "--certificate", path}).code, 0);
+
+  // One figure's value edited by a single digit: detected, exit 1, both digests named.
+  std::string text = readFile(path);
+  const std::size_t at = text.find("\"value\":");
+  ASSERT_NE(at, std::string::npos);
+  std::size_t digit = text.find_first_of("123456789", at);
+  text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+  const std::string edited_path = temporaryPath("edited.json");
+  std::ofstream(edited_path, std::ios::binary) << text;
+  const Outcome edited = runRlw({"conformance", "verify", edited_path});
+  EXPECT_EQ(edited.code, 1);
+  EXPECT_TRUE(edited.out.empty());
+  EXPECT_NE(edited.err.find("was edited after it was written"), std::string::npos) << edited.err;
+
+  // A verdict turned from fail to pass the same way; and a file that is no certificate.
+  std::string flipped = readFile(path);
+  const std::size_t passed_at = flipped.find("\"passed\":26");
+  ASSERT_NE(passed_at, std::string::npos);
+  flipped.replace(passed_at, 12, "\"passed\":25");
+  std::ofstream(edited_path, std::ios::binary) << flipped;
+  EXPECT_EQ(runRlw({"conformance", "verify", edited_path}).code, 1);
+  std::ofstream(edited_path, std::ios::binary) << "{\"checks\":[], \"colour\":\"green\"}";
+  const Outcome other = runRlw({"conformance", "verify", edited_path});
+  EXPECT_EQ(other.code, 1);
+  EXPECT_NE(other.err.find("rlw conformance verify: parse: "), std::string::npos) << other.err;
+  EXPECT_EQ(runRlw({"conformance", "verify"}).code, 2);
+  EXPECT_EQ(runRlw({"conformance", "verify", path, path}).code, 2);
+  std::remove(edited_path.c_str());
   std::remove(path.c_str());
 }
 

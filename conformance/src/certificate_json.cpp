@@ -4,6 +4,7 @@
 
 #include <google/protobuf/util/json_util.h>
 
+#include "certificate_digest.hpp"
 #include "certificate_proto.hpp"
 
 namespace rlw::conformance {
@@ -12,8 +13,11 @@ std::string certificateJson(const ConformanceReport& report) {
   google::protobuf::util::JsonPrintOptions options;
   options.preserve_proto_field_names = true;
   options.always_print_primitive_fields = true;
+  proto::Certificate certificate = toProto(report);
+  certificate.set_schema(std::string(kCertificateSchema));
+  certificate.set_digest_sha256(certificateDigest(certificate));
   std::string json;
-  const auto status = google::protobuf::util::MessageToJsonString(toProto(report), &json, options);
+  const auto status = google::protobuf::util::MessageToJsonString(certificate, &json, options);
   (void)status;  // printing a well-formed message cannot fail
   return json;
 }

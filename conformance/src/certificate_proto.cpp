@@ -17,6 +17,8 @@ proto::Certificate toProto(const ConformanceReport& report) {
   c.set_suite_version(report.suite_version);
   c.set_sdk_version(report.sdk_version);
   c.set_git_revision(report.git_revision);
+  c.set_date_utc(report.date_utc);
+  c.set_machine(report.machine);
   for (const AdapterReport& a : report.adapters) {
     proto::Adapter* out = c.add_adapters();
     out->set_name(a.name);
@@ -63,6 +65,8 @@ ConformanceReport fromProto(const proto::Certificate& c) {
   report.suite_version = c.suite_version();
   report.sdk_version = c.sdk_version();
   report.git_revision = c.git_revision();
+  report.date_utc = c.date_utc();
+  report.machine = c.machine();
   for (const proto::Adapter& a : c.adapters()) {
     report.adapters.push_back({a.name(), a.robot(), a.reported_name(), a.version(), a.robot_model()});
   }

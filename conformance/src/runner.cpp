@@ -16,6 +16,7 @@
 
 #include "certificate_proto.hpp"
 #include "check_collector.hpp"
+#include "run_environment.hpp"
 #include "rlw/conformance/build_info.hpp"
 #include "rlw/conformance/cell_under_test.hpp"
 #include "rlw/conformance/figure_recorder.hpp"
@@ -104,6 +105,8 @@ bool writeAll(int fd, const std::string& bytes) {
   report.suite_version = std::string(kSuiteVersion);
   report.sdk_version = std::string(sdkVersion());
   report.git_revision = std::string(gitRevision());
+  report.date_utc = utcNow();
+  report.machine = machineName();
   report.adapters = collector->adapters();
   report.sensors = collector->sensors();
   report.profiles = profile_names;

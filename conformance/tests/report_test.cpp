@@ -1,10 +1,15 @@
 // report_test.cpp — the certificate's JSON through protobuf's JSON mapping, the JUnit XML and the
 // summary of a report with a pass, a failure and a skip; the runner's refusals.
+#include <limits>
+#include <utility>
+#include <vector>
+
 #include <google/protobuf/struct.pb.h>
 #include <google/protobuf/util/json_util.h>
 #include <gtest/gtest.h>
 
 #include "rlw/conformance/certificate_json.hpp"
+#include "rlw/conformance/certificate_verification.hpp"
 #include "rlw/conformance/junit_xml.hpp"
 #include "rlw/conformance/report_summary.hpp"
 #include "rlw/conformance/runner.hpp"
@@ -75,6 +80,44 @@ TEST(CertificateJson, EveryFigureWithItsThresholdAndVerdict) {
   EXPECT_EQ(figures[0].struct_value().fields().at("threshold").number_value(), 0.11);
   EXPECT_FALSE(figures[0].struct_value().fields().at("passed").bool_value());
   EXPECT_EQ(figures[1].struct_value().fields().count("threshold"), 0U);  // for information only
+}
+
+TEST(CertificateDigest, AWrittenCertificateVerifiesAndAnyEditIsFound) {
+  ConformanceReport report = sampleReport();
+  // A figure that could not be measured, NaN with its sign bit set: JSON reads back the quiet NaN.
+  report.checks[0].figures.push_back({"undefined_figure", -std::numeric_limits<double>::quiet_NaN(), 1.0, ""});
+  const std::string json = certificateJson(report);
+  const Result<VerifiedCertificate> verified = verifyCertificate(json);
+  ASSERT_TRUE(verified.ok()) << verified.error().message();
+  EXPECT_EQ(verified->schema, "rlw.conformance.certificate/1");
+  EXPECT_EQ(verified->verdict, "fail");
+  EXPECT_EQ(verified->checks, 3U);
+  EXPECT_EQ(verified->digest_sha256.size(), 64U);
+  EXPECT_EQ(verified->digest_sha256.find_first_not_of("0123456789abcdef"), std::string::npos);
+  // The digest covers the content: another report has another digest.
+  ConformanceReport other = sampleReport();
+  other.checks[1].figures[0].value += 1e-12;
+  const Result<VerifiedCertificate> other_verified = verifyCertificate(certificateJson(other));
+  ASSERT_TRUE(other_verified.ok());
+  EXPECT_NE(other_verified->digest_sha256, verified->digest_sha256);
+  // Edits: a message, an adapter's version, the digest itself, the digest removed.
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"no hook", "no hooks"}, {"\"version\":\"2.1\"", "\"version\":\"2.2\""},
+           {verified->digest_sha256.substr(0, 8), "00000000"}}) {
+    std::string edited = json;
+    const std::size_t at = edited.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    edited.replace(at, from.size(), to);
+    const Result<VerifiedCertificate> e = verifyCertificate(edited);
+    ASSERT_FALSE(e.ok()) << from;
+    EXPECT_EQ(e.error().kind(), ErrorKind::kInvalidArgument) << from;
+  }
+  std::string undigested = json;
+  undigested.replace(undigested.find(verified->digest_sha256), 64, "");
+  EXPECT_EQ(verifyCertificate(undigested).error().kind(), ErrorKind::kInvalidArgument);
+  EXPECT_EQ(verifyCertificate("{\"verdict\":\"pass\"}").error().kind(), ErrorKind::kParse);  // no schema
+  EXPECT_EQ(verifyCertificate("not json").error().kind(), ErrorKind::kParse);
+  EXPECT_EQ(verifyCertificate("{\"schema\":\"x\",\"colour\":1}").error().kind(), ErrorKind::kParse);
 }
 
 TEST(JunitXml, OneTestcasePerCheckWithPropertiesFailuresAndSkips) {

@@ -56,6 +56,8 @@ struct ConformanceReport {
   std::string suite_version;
   std::string sdk_version;
   std::string git_revision;  ///< or "unknown"
+  std::string date_utc;      ///< when the run ended, ISO 8601 UTC ("2026-12-16T09:10:42Z")
+  std::string machine;       ///< where it ran: host name, system, release, architecture
   std::vector<AdapterReport> adapters;
   std::vector<SensorReport> sensors;
   std::vector<std::string> profiles;
