@@ -12,7 +12,7 @@ namespace rlw {
 namespace {
 
 using test::kCycleNs;
-constexpr double kTs = 0.004;
+constexpr double kJointMoveTs = 0.004;
 
 struct MoveRun {
   std::vector<JointVector> q;
@@ -41,13 +41,13 @@ TEST(JointMove, AllJointsArriveTogetherWithinTheirLimits) {
   ASSERT_FALSE(r.q.empty());
   EXPECT_LT((r.q.back() - to).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_EQ(r.qd.back().norm(), 0.0);
-  EXPECT_NEAR(static_cast<double>(r.q.size()) * kTs, m->durationS(), kTs);
+  EXPECT_NEAR(static_cast<double>(r.q.size()) * kJointMoveTs, m->durationS(), kJointMoveTs);
   JointVector previous_qd = JointVector::Zero();
   JointVector previous_q = from;
   for (std::size_t k = 0; k < r.q.size(); ++k) {
     for (int j = 0; j < kJointCount; ++j) {
       ASSERT_LE(std::abs(r.qd[k][j]), motion.velocity_scale * spec.limits.max_velocity_rad_s[j] * (1 + 1e-12));
-      ASSERT_LE(std::abs(r.qd[k][j] - previous_qd[j]) / kTs,
+      ASSERT_LE(std::abs(r.qd[k][j] - previous_qd[j]) / kJointMoveTs,
                 motion.acceleration_scale * spec.limits.max_acceleration_rad_s2[j] * (1 + 1e-9));
     }
     // All joints are at the same fraction of their travel: they start and arrive together.
@@ -55,7 +55,7 @@ TEST(JointMove, AllJointsArriveTogetherWithinTheirLimits) {
     EXPECT_LT(fraction.maxCoeff() - fraction.minCoeff(), 1e-12) << k;
     // Positions and velocities agree (trapezoid rule, exact for a piecewise linear velocity except
     // at the corners of the profile).
-    EXPECT_LT((r.q[k] - previous_q - 0.5 * kTs * (r.qd[k] + previous_qd)).cwiseAbs().maxCoeff(), 1e-4);
+    EXPECT_LT((r.q[k] - previous_q - 0.5 * kJointMoveTs * (r.qd[k] + previous_qd)).cwiseAbs().maxCoeff(), 1e-4);
     previous_qd = r.qd[k];
     previous_q = r.q[k];
   }
@@ -90,7 +90,7 @@ TEST(JointMove, StopDeceleratesAlongTheMoveAndEndsBeforeTheTarget) {
   const MoveRun r = runToEnd(*m);
   double previous = v0;
   for (const JointVector& v : r.qd) {
-    EXPECT_LE((previous - v[0]) / kTs, 0.5 * spec.limits.max_acceleration_rad_s2[0] * (1 + 1e-9));
+    EXPECT_LE((previous - v[0]) / kJointMoveTs, 0.5 * spec.limits.max_acceleration_rad_s2[0] * (1 + 1e-9));
     previous = v[0];
   }
   EXPECT_EQ(r.qd.back()[0], 0.0);
