@@ -126,7 +126,7 @@ TEST(Conformance, UnknownNamesAreUsageErrorsListingWhatIsAllowed) {
   EXPECT_EQ(profile.code, 2);
   EXPECT_EQ(
       profile.err,
-      "rlw conformance: not_found: unknown profile 'Robot.Dance'; profiles are: Robot.Motion, Cell.Sync\n");
+      "rlw conformance: not_found: unknown profile 'Robot.Dance'; profiles are: Robot.Motion, Cell.Sync, Cell.Calibration\n");
   const Outcome sensor = runRlw({"conformance", "--robot", "emulator", "--sensor", "falldorf"});
   EXPECT_EQ(sensor.code, 2);
   EXPECT_EQ(

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <memory>
 
+#include "rlw/conformance/cell_calibration_suite.hpp"
 #include "rlw/conformance/cell_sync_suite.hpp"
 #include "rlw/conformance/robot_motion_suite.hpp"
+#include "rlw/emulator/emulated_calibration_cell.hpp"
 #include "rlw/emulator/emulated_cell.hpp"
 
 namespace rlw::conformance {
@@ -78,7 +80,41 @@ Result<CellUnderTest> makeEmulatedSyncCell(const RobotSpec& arm, const CellCondi
   return out;
 }
 
+// The emulated cell set up for calibration (docs/emulator.md, "Calibration"): its own robot is the
+// nominal one; with robot errors, the encoder offsets of thesis 4.3.5 (the error model that also
+// turns the tool).
+Result<CalibrationCellUnderTest> makeEmulatedCalibrationCell(const RobotSpec& arm,
+                                                             const CalibrationConditions& conditions) {
+  EmulatedCalibrationCellConfig config;
+  config.robot = arm;
+  config.seed = conditions.seed;
+  config.actual_model =
+      conditions.robot_errors == RobotErrors::kPresent ? ActualModelKind::kEncoderOffsets : ActualModelKind::kNominal;
+  Result<std::unique_ptr<EmulatedCalibrationCell>> made = EmulatedCalibrationCell::create(config);
+  if (!made.ok()) return made.error();
+  const std::shared_ptr<EmulatedCalibrationCell> cell(std::move(*made));
+  CalibrationCellUnderTest out;
+  out.devices = cell->devices();
+  out.setup = cell->setup();
+  out.truth.T_N_L = cell->truth().tools.T_N_L;
+  out.truth.T_N_S = cell->truth().tools.T_N_S;
+  out.truth.T_L_S = cell->truth().T_L_S;
+  out.key = std::string(arm.name) + " " + std::string(toString(config.actual_model)) + " seed " +
+            std::to_string(conditions.seed);
+  out.owner = cell;
+  return out;
+}
+
 }  // namespace
+
+INSTANTIATE_TEST_SUITE_P(emulator, CellCalibration,
+                         testing::Values(NamedCalibrationCell{"rx90", "thesis", "emulator",
+                                                              [](const CalibrationConditions& conditions) {
+                                                                return makeEmulatedCalibrationCell(RobotSpec::rx90(),
+                                                                                                   conditions);
+                                                              },
+                                                              referenceImplementation()}),
+                         calibrationCellName);
 
 INSTANTIATE_TEST_SUITE_P(
     emulator, RobotMotion,

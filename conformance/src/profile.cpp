@@ -14,6 +14,10 @@ constexpr Profile kProfiles[] = {
      "robot-sensor synchronisation (thesis 6.5): the delay found, the synchronised residual, lost results, "
      "free-running",
      true},
+    {"Cell.Calibration", "CellCalibration",
+     "tool calibration (thesis ch. 4): the laser tool, the sensor tool and the combined transform converge, "
+     "repeat, fit, and against the truth where the cell knows it",
+     true},
 };
 
 }  // namespace

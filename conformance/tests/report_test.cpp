@@ -115,7 +115,7 @@ TEST(Runner, RefusesUnknownNamesAndListsTheAllowedOnes) {
   const Result<ConformanceReport> profile = runConformance({{"emulator"}, {"Robot.Nothing"}});
   ASSERT_FALSE(profile.ok());
   EXPECT_EQ(profile.error().message(),
-            "unknown profile 'Robot.Nothing'; profiles are: Robot.Motion, Cell.Sync");
+            "unknown profile 'Robot.Nothing'; profiles are: Robot.Motion, Cell.Sync, Cell.Calibration");
   EXPECT_EQ(runConformance({}).error().kind(), ErrorKind::kInvalidArgument);
 }
 

@@ -15,6 +15,7 @@
 #include "rlw/emulator/emulated_cell.hpp"
 #include "rlw/sensor/laser_line_sensor_model.hpp"
 #include "rlw/sensor/sensor_noise.hpp"
+#include "rlw/sensor/solid_profile.hpp"
 
 namespace rlw {
 namespace {
@@ -105,7 +106,8 @@ class EmulatedSensor::Impl {
         timing_rng_(streamSeed(config.seed, kTimingStream)),
         noise_rng_(streamSeed(config.seed, kNoiseStream)),
         fault_rng_(streamSeed(config.seed, kFaultStream)),
-        profile_rng_(streamSeed(config.seed, kProfileStream)) {
+        profile_rng_(streamSeed(config.seed, kProfileStream)),
+        solids_(config.solids) {
     const EmulatedSensorTiming& t = config_.timing;
     const double clock_rate = 1.0 + t.clock_drift_ppm * 1e-6;  // sensor seconds per controller second
     poll_period_ns_ = 1e9 / t.poll_rate_hz / clock_rate;
@@ -309,7 +311,8 @@ class EmulatedSensor::Impl {
     packet.result.features = config_.ideal
                                  ? truth.ideal_features
                                  : applyNoiseAndQuantisation(truth.ideal_features, config_.spec, noise_rng_);
-    if (profile_points_ > 0 && truth.seam_index >= 0) {
+    if (profile_points_ > 0 && !solids_.empty()) solidsProfile(T_B_S, packet.result.profile_mm);
+    if (profile_points_ > 0 && packet.result.profile_mm.empty() && truth.seam_index >= 0) {
       profile(models_[static_cast<std::size_t>(truth.seam_index)].lastIntersection(), T_B_S,
               packet.result.profile_mm);
     }
@@ -349,6 +352,22 @@ class EmulatedSensor::Impl {
         if (q > 0.0) sz = q * std::round(sz / q);
       }
       out.emplace_back(sy, sz);
+    }
+  }
+
+  // The laser line on the scene's solids (rlw/sensor/solid_profile.hpp), with the s_z noise and
+  // quantisation of a seam profile.
+  void solidsProfile(const Pose& T_B_S, std::vector<Eigen::Vector2d>& out) noexcept {
+    const Pose T_S_B = T_B_S.inverse();
+    solids_in_S_.clear();
+    for (const ConvexSolid& solid : solids_) solids_in_S_.push_back(solid.transformed(T_S_B));
+    solidProfile(solids_in_S_, config_.spec, static_cast<int>(profile_points_), out);
+    if (config_.ideal) return;
+    const double m = config_.spec.noise.sz_mm;
+    const double q = config_.spec.quantisation.sz_mm;
+    for (Eigen::Vector2d& p : out) {
+      p.y() += profile_rng_.symmetric(m);
+      if (q > 0.0) p.y() = q * std::round(p.y() / q);
     }
   }
 
@@ -417,6 +436,8 @@ class EmulatedSensor::Impl {
   Random noise_rng_;
   Random fault_rng_;
   Random profile_rng_;
+  std::vector<ConvexSolid> solids_;
+  std::vector<ConvexSolid> solids_in_S_;
 
   double poll_period_ns_ = 0.0;  ///< on the controller's clock
   double poll_phase_ns_ = 0.0;

@@ -58,6 +58,11 @@ StepStatus Session::approach(CalibrationStep step, const Tool& tool, const Pose&
 StepStatus Session::moveTo(CalibrationStep step, const Tool& tool, const Pose& T_B_T) {
   if (StepStatus cancelled = cancelPoint(step)) return cancelled;
   if (const Status moved = cell_.robot->moveL(T_B_T, tool, Frame{}, motion_.between); !moved) {
+    // A controller may refuse a move to where the tool already is: then there is nothing to do.
+    if (moved.error().kind() == ErrorKind::kInvalidArgument) {
+      const Result<Pose> now = cell_.robot->here(tool, Frame{});
+      if (now.ok() && now->distanceTo(T_B_T) < 0.01 && now->angleTo(T_B_T) < 1e-4) return std::nullopt;
+    }
     return deviceFailure(step, fmt::format("ToolMovel of the {} tool", tool.name), moved.error());
   }
   return waitForRest(step, "ToolMovel");

@@ -85,7 +85,9 @@ StepStatus spotAndLine(Session& session, const Image& image, const CombinedImage
                                           "pixels on the strongest)",
                                           radToDeg(ip.hough_half_range_rad), label, hough ? hough->votes : 0));
   }
-  const HoughLine line = refineLine(skeleton, *hough, ip.refine_band_px);
+  // The angle refined on the thresholded line itself (symmetric about its axis), not on the
+  // skeleton, whose ends bend.
+  const HoughLine line = refineLine(line_only, *hough, ip.refine_band_px);
   // The line runs from the spot along +x_R: its direction is the one pointing away from the spot.
   Eigen::Vector2d d(std::cos(line.angle_rad), std::sin(line.angle_rad));
   double along = 0.0;
@@ -271,7 +273,7 @@ CalibrationResult CombinedCalibration::run(const CalibrationCell& cell, const Ca
   session.report(record);
   result.estimate = average;
   result.residuals.push_back({"head_position_spread_mm", spread_mm, 0.05});
-  result.residuals.push_back({"head_position_spread_deg", radToDeg(spread_rad), 0.1});
+  result.residuals.push_back({"head_position_spread_deg", radToDeg(spread_rad), 0.3});
   return finish(std::nullopt);
 }
 

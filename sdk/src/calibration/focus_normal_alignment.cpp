@@ -1,6 +1,7 @@
 // focus_normal_alignment.cpp — the alignment over the mirror (focus_normal_alignment.hpp).
 #include "focus_normal_alignment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -21,6 +22,22 @@ std::vector<double> scanHeights(double half_range_mm, double step_mm) {
   const auto n = static_cast<int>(std::floor(half_range_mm / step_mm + 1e-9));
   for (int k = -n; k <= n; ++k) out.push_back(k * step_mm);
   return out;
+}
+
+// The smallest spot of the coarse scan (the thesis takes it as it is), moved to the vertex of the
+// parabola through it and its neighbours when they are on both sides: the scan's step no longer
+// limits the first correction.
+double refinedSmallest(const std::vector<double>& dz, const std::vector<double>& areas, std::size_t i) {
+  if (i == 0 || i + 1 >= dz.size()) return dz[i];
+  const double h1 = dz[i] - dz[i - 1];
+  const double h2 = dz[i + 1] - dz[i];
+  const double s1 = (areas[i] - areas[i - 1]) / h1;
+  const double s2 = (areas[i + 1] - areas[i]) / h2;
+  const double curvature = (s2 - s1) / (0.5 * (h1 + h2));
+  if (!(curvature > 0.0)) return dz[i];
+  // The vertex of the parabola through the three points.
+  const double vertex = 0.5 * (dz[i - 1] + dz[i]) - s1 / curvature;
+  return std::clamp(vertex, dz[i - 1], dz[i + 1]);
 }
 
 // The minimal rotation taking z onto the unit vector m.
@@ -80,7 +97,7 @@ StepStatus alignOverMirror(Session& session, const Tool& pilot, const CoaxialCam
     if (coarse) {
       const Result<std::size_t> smallest = smallestSpot(areas);
       if (!smallest.ok()) return Session::failure(kStep, CalibrationFailure::kDegenerate, smallest.error());
-      dz_min = dz[*smallest];
+      dz_min = refinedSmallest(dz, areas, *smallest);
     } else {
       const Result<FocusFit> fit = cubicFocusFit(dz, areas);
       if (!fit.ok()) return Session::failure(kStep, CalibrationFailure::kDegenerate, fit.error());

@@ -202,19 +202,22 @@ std::vector<Spot> findSpots(const Image& image, int threshold_level, std::size_t
   const int h = image.height_px;
   std::vector<Spot> spots;
   if (w <= 0 || h <= 0 || image.pixels.size() < pixelIndex(0, h, w)) return spots;
-  std::vector<std::uint8_t> seen(image.pixels.size(), 0);
+  // Visited pixels, one bit each.
+  std::vector<std::uint64_t> seen((image.pixels.size() + 63) / 64, 0);
+  const auto visited = [&seen](std::size_t i) { return (seen[i >> 6] >> (i & 63)) & 1U; };
+  const auto visit = [&seen](std::size_t i) { seen[i >> 6] |= std::uint64_t{1} << (i & 63); };
   std::vector<std::size_t> stack;
   for (int v0 = 0; v0 < h; ++v0) {
     for (int u0 = 0; u0 < w; ++u0) {
       const std::size_t start = pixelIndex(u0, v0, w);
-      if (seen[start] != 0 || image.pixels[start] < threshold_level) continue;
+      if (image.pixels[start] < threshold_level || visited(start)) continue;
       // One 8-connected spot, by a depth-first fill.
       double weight = 0.0;
       double su = 0.0;
       double sv = 0.0;
       Spot spot;
       stack.assign(1, start);
-      seen[start] = 1;
+      visit(start);
       while (!stack.empty()) {
         const std::size_t i = stack.back();
         stack.pop_back();
@@ -233,8 +236,8 @@ std::vector<Spot> findSpots(const Image& image, int threshold_level, std::size_t
             const int vv = v + dv;
             if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
             const std::size_t j = pixelIndex(uu, vv, w);
-            if (seen[j] != 0 || image.pixels[j] < threshold_level) continue;
-            seen[j] = 1;
+            if (image.pixels[j] < threshold_level || visited(j)) continue;
+            visit(j);
             stack.push_back(j);
           }
         }

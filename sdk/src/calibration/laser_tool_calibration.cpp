@@ -80,16 +80,21 @@ class LaserToolRun {
   StepStatus orientation() {
     constexpr CalibrationStep kStep = CalibrationStep::kOrientation;
     if (StepStatus s = session_.approach(kStep, pilot_, T_B_Pn_pinhole_)) return s;
-    const double a = config_.translation_xy_mm;
     const double b = config_.translation_z_mm;
-    const Eigen::Vector3d moves[] = {{a, 0, 0}, {-a, 0, 0}, {0, a, 0}, {0, -a, 0}, {0, 0, b}, {0, 0, -b}};
     Eigen::Vector2d near_px(320.0, 240.0);
     for (int iteration = 1; iteration <= config_.orientation_max_iterations; ++iteration) {
+      // The first iteration moves little (the pinhole may sit anywhere in the image); once the camera
+      // is known roughly the pinhole is brought to the image's centre and the moves grow.
+      const double a = iteration == 1 ? config_.translation_xy_mm : config_.translation_xy_centred_mm;
+      const double c = a * std::sqrt(0.5);
+      const std::vector<Eigen::Vector3d> moves = {
+          {a, 0, 0}, {-a, 0, 0}, {0, a, 0}, {0, -a, 0}, {c, c, 0}, {-c, -c, 0}, {c, -c, 0}, {-c, c, 0},
+          {0, 0, 0.5 * b}, {0, 0, -0.5 * b}, {0, 0, b}, {0, 0, -b}};
       std::vector<Eigen::Vector3d> translations;
       std::vector<Eigen::Vector2d> displacements;
       Pose T_B_P0;
       Eigen::Vector2d px0 = Eigen::Vector2d::Zero();
-      for (int j = -1; j < static_cast<int>(std::size(moves)); ++j) {
+      for (int j = -1; j < static_cast<int>(moves.size()); ++j) {
         const Pose target = j < 0 ? T_B_Pn_pinhole_ : T_B_Pn_pinhole_ * Pose::translation(moves[static_cast<std::size_t>(j)]);
         if (StepStatus s = session_.moveTo(kStep, pilot_, target)) return s;
         Image image;
@@ -105,6 +110,8 @@ class LaserToolRun {
         if (j < 0) {
           T_B_P0 = T_B_P;
           px0 = spot.centre_px;
+          image_width_ = image.width_px;
+          image_height_ = image.height_px;
           near_px = px0;
           continue;
         }
@@ -130,6 +137,10 @@ class LaserToolRun {
       session_.report(record);
       orientation_residual_px_ = fit->residual_rms_px;
       if (record.correction_rad < config_.orientation_threshold_rad) return std::nullopt;
+      // The pinhole to the image's centre: the head moves against the pinhole's offset in P.
+      const Eigen::Vector2d off = camera_.displacementInPilot(px0 - Eigen::Vector2d(0.5 * image_width_, 0.5 * image_height_));
+      T_B_Pn_pinhole_ = T_B_Pn_pinhole_ * Pose::translation(off.x(), off.y(), 0.0);
+      near_px = Eigen::Vector2d(0.5 * image_width_, 0.5 * image_height_);
     }
     return Session::failure(kStep, CalibrationFailure::kNoConvergence,
                             Error::format(ErrorKind::kTimeout,
@@ -178,12 +189,19 @@ class LaserToolRun {
       std::vector<Pose> motions;
       std::vector<Eigen::Vector2d> pinhole;
       Pose T_B_P0;
-      for (int j = 0; j <= config_.rotation_count; ++j) {
+      // The tilts (eight directions, the thesis) and, RLW's addition, turns about the axis itself: a
+      // tilt by θ shows the focus' height through sin θ but its lateral position only through
+      // 1 − cos θ (0.06 at 20°); a turn about the axis shows the lateral position through sin θ.
+      const int tilts = config_.rotation_count;
+      const int turns = config_.axial_rotation_rad > 0.0 ? 2 : 0;
+      for (int j = 0; j <= tilts + turns; ++j) {
         Pose target = base;
-        if (j > 0) {
-          const double direction = 2.0 * kPi * (j - 1) / config_.rotation_count;
+        if (j > 0 && j <= tilts) {
+          const double direction = 2.0 * kPi * (j - 1) / tilts;
           target = base * Pose::rotation(Eigen::Vector3d(std::cos(direction), std::sin(direction), 0.0),
                                          config_.rotation_angle_rad);
+        } else if (j > tilts) {
+          target = base * Pose::rotZ(j == tilts + 1 ? config_.axial_rotation_rad : -config_.axial_rotation_rad);
         }
         if (StepStatus s = session_.moveTo(kStep, pilot_, target)) return s;
         Image image;
@@ -323,6 +341,8 @@ class LaserToolRun {
   CoaxialCameraModel camera_;
   MirrorAlignment aligned_;
   Eigen::Vector3d pinhole_offset_ = Eigen::Vector3d::Zero();
+  double image_width_ = 640.0;
+  double image_height_ = 480.0;
 };
 
 Status positive(const char* name, double value, double hi) {
@@ -345,6 +365,7 @@ Status LaserToolCalibrationConfig::validate() const noexcept {
                          "focal_offset_nominal_mm {} is out of range; allowed [-50, 50] mm", focal_offset_nominal_mm);
   }
   if (Status s = positive("translation_xy_mm", translation_xy_mm, 20.0); !s) return s;
+  if (Status s = positive("translation_xy_centred_mm", translation_xy_centred_mm, 20.0); !s) return s;
   if (Status s = positive("translation_z_mm", translation_z_mm, 20.0); !s) return s;
   if (Status s = iterations("orientation_max_iterations", orientation_max_iterations); !s) return s;
   if (Status s = positive("orientation_threshold_rad", orientation_threshold_rad, 0.1); !s) return s;
@@ -353,6 +374,10 @@ Status LaserToolCalibrationConfig::validate() const noexcept {
                          rotation_count);
   }
   if (Status s = positive("rotation_angle_rad", rotation_angle_rad, degToRad(45.0)); !s) return s;
+  if (!(axial_rotation_rad >= 0.0 && axial_rotation_rad <= degToRad(45.0))) {
+    return Error::format(ErrorKind::kInvalidArgument, "axial_rotation_rad {} is out of range; allowed [0, 45 deg]",
+                         axial_rotation_rad);
+  }
   if (Status s = iterations("position_max_iterations", position_max_iterations); !s) return s;
   if (Status s = positive("position_threshold_mm", position_threshold_mm, 1.0); !s) return s;
   if (spot_count < 5 || spot_count > 50) {

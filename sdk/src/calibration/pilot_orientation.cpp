@@ -63,16 +63,18 @@ Result<PilotOrientationFit> fitPilotOrientation(std::span<const Eigen::Vector3d>
   return fit;
 }
 
+Eigen::Matrix3d frameWithAxis(const Eigen::Matrix3d& R_N_Pn, const Eigen::Vector3d& z_a) noexcept {
+  const Eigen::Vector3d z = z_a.normalized();
+  const Eigen::Vector3d y = z.cross(R_N_Pn.col(0)).normalized();  // eq. 4.31 (normalised)
+  Eigen::Matrix3d R;
+  R.col(0) = y.cross(z);                                             // eq. 4.32
+  R.col(1) = y;
+  R.col(2) = z;
+  return R;
+}
+
 Eigen::Matrix3d actualPilotOrientation(const Eigen::Matrix3d& R_N_Pn, const Eigen::Matrix3d& R_C_Pn) noexcept {
-  const Eigen::Vector3d z_a = (R_N_Pn * R_C_Pn.row(2).transpose()).normalized();  // eq. 4.30
-  const Eigen::Vector3d x_n = R_N_Pn.col(0);
-  const Eigen::Vector3d y_a = z_a.cross(x_n).normalized();  // eq. 4.31 (normalised)
-  const Eigen::Vector3d x_a = y_a.cross(z_a);                // eq. 4.32
-  Eigen::Matrix3d R_N_Pa;
-  R_N_Pa.col(0) = x_a;
-  R_N_Pa.col(1) = y_a;
-  R_N_Pa.col(2) = z_a;
-  return R_N_Pa;
+  return frameWithAxis(R_N_Pn, R_N_Pn * R_C_Pn.row(2).transpose());  // eq. 4.30
 }
 
 double cameraRotation(const Eigen::Matrix3d& R_N_Pn, const Eigen::Matrix3d& R_N_Pa,

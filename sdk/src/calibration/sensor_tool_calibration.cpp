@@ -90,6 +90,9 @@ CalibrationResult SensorToolCalibration::run(const CalibrationCell& cell, const 
   const double alpha = info->spec.diode_angle_rad;
 
   Tool sensor_tool{"sensor", config_.T_N_S_nominal};
+  // Where the object is, as the robot sees it through the sensor tool: the host's placement, then
+  // corrected at every iteration's first pose, so that the poses stay centred on the object.
+  Pose T_B_E = config_.T_B_E;
   double pose_spread_mm = 0.0;
   double fit_rms_mm = 0.0;
   double translation_residual_mm = 0.0;
@@ -102,7 +105,7 @@ CalibrationResult SensorToolCalibration::run(const CalibrationCell& cell, const 
     fit_rms_mm = 0.0;
     for (std::size_t j = 0; j < config_.rotations.size(); ++j) {
       const Pose T_E_S_target = config_.T_E_S_centre * Pose::fromXyzEuler(Eigen::Vector3d::Zero(), config_.rotations[j]);
-      const Pose target = config_.T_B_E * T_E_S_target;
+      const Pose target = T_B_E * T_E_S_target;
       const StepStatus moved = (iteration == 1 && j == 0)
                                    ? session.approach(CalibrationStep::kSensorPoses, sensor_tool, target)
                                    : session.moveTo(CalibrationStep::kSensorPoses, sensor_tool, target);
@@ -116,6 +119,7 @@ CalibrationResult SensorToolCalibration::run(const CalibrationCell& cell, const 
       }
       Pose T_B_N;
       if (StepStatus s = session.here(CalibrationStep::kSensorPoses, Tool{"flange", Pose()}, T_B_N)) return finish(s);
+      if (j == 0) T_B_E = T_B_N * sensor_tool.T_N_T * measured.T_E_S.inverse();
       flange.push_back(T_B_N);
       T_E_S.push_back(measured.T_E_S);
       result.poses.push_back({T_B_N, measured.T_E_S.inverse()});

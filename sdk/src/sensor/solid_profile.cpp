@@ -1,6 +1,7 @@
 // solid_profile.cpp — the laser-line profile of convex solids (rlw/sensor/solid_profile.hpp).
 #include "rlw/sensor/solid_profile.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,27 +24,38 @@ void solidProfile(std::span<const ConvexSolid> solids_in_S, const LaserLineSenso
   const double tan_alpha = std::tan(spec.diode_angle_rad);
   const double half_line = 0.5 * spec.scan_line_mm;
   const double half_height = 0.5 * spec.height_range_mm;
-  const Eigen::Vector3d d(tan_alpha, 0.0, 1.0);  // along the column's line per mm of s_z
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Per half-space, n · d along the column's line d = (tan α, 0, 1), and n_y: then for the column at
+  // s_y the line x = (0, s_y, 0) + s_z d is inside where s_z (n · d) <= c − n_y s_y.
+  struct Face {
+    double nd, ny, c;
+  };
+  std::vector<Face> faces;
+  std::vector<std::size_t> ends;  // one past each solid's last face
+  for (const ConvexSolid& solid : solids_in_S) {
+    for (const Eigen::Vector4d& h : solid.half_spaces) faces.push_back({h.x() * tan_alpha + h.z(), h.y(), h.w()});
+    ends.push_back(faces.size());
+  }
   for (int k = 0; k < columns; ++k) {
     const double sy = -half_line + 2.0 * half_line * k / (columns - 1);
-    const Eigen::Vector3d o(0.0, sy, 0.0);
-    double best = -std::numeric_limits<double>::infinity();
-    for (const ConvexSolid& solid : solids_in_S) {
-      // The s_z interval inside every half-space: n · (o + s d) <= c.
-      double lo = -std::numeric_limits<double>::infinity();
-      double hi = std::numeric_limits<double>::infinity();
-      for (const Eigen::Vector4d& h : solid.half_spaces) {
-        const double nd = h.head<3>().dot(d);
-        const double rest = h.w() - h.head<3>().dot(o);
-        if (nd > 0.0) {
-          hi = std::min(hi, rest / nd);
-        } else if (nd < 0.0) {
-          lo = std::max(lo, rest / nd);
+    double best = -kInf;
+    std::size_t begin = 0;
+    for (const std::size_t end : ends) {
+      double lo = -kInf;
+      double hi = kInf;
+      for (std::size_t f = begin; f < end; ++f) {
+        const Face& face = faces[f];
+        const double rest = face.c - face.ny * sy;
+        if (face.nd > 0.0) {
+          hi = std::min(hi, rest / face.nd);
+        } else if (face.nd < 0.0) {
+          lo = std::max(lo, rest / face.nd);
         } else if (rest < 0.0) {
-          hi = -std::numeric_limits<double>::infinity();  // parallel and outside
+          hi = -kInf;  // parallel and outside
         }
       }
       if (lo <= hi) best = std::max(best, hi);
+      begin = end;
     }
     if (std::isfinite(best) && std::abs(best) <= half_height) out.emplace_back(sy, best);
   }

@@ -83,13 +83,14 @@ struct LaserWorld {
   Pose flangeFor(const Pose& T_B_Pn) const { return T_B_Pn * T_N_Pn.inverse(); }
 };
 
-// The orientation rule of eq. 4.30–4.32 applied to an axis: the frame whose x stays nearest the
-// nominal's.
+// The orientation rule of eq. 4.30–4.32 applied to an axis, built here from the rule's meaning: of
+// all frames with z along z_a, the one whose x is nearest the nominal x.
 Eigen::Matrix3d ruleFrame(const Eigen::Matrix3d& R_N_Pn, const Eigen::Vector3d& z_a) {
-  const Eigen::Vector3d y = z_a.cross(R_N_Pn.col(0)).normalized();
+  const Eigen::Vector3d x_n = R_N_Pn.col(0);
+  const Eigen::Vector3d x = (x_n - x_n.dot(z_a) * z_a).normalized();  // x_n projected onto the plane ⊥ z_a
   Eigen::Matrix3d R;
-  R.col(0) = y.cross(z_a);
-  R.col(1) = y;
+  R.col(0) = x;
+  R.col(1) = z_a.cross(x);
   R.col(2) = z_a;
   return R;
 }

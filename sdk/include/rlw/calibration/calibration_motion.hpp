@@ -14,9 +14,9 @@ struct CalibrationMotion {
   /// The joint move (ToolMovej) to the first pose over an object.
   JointMotion approach{0.3, 0.3};
   /// The straight moves between the measuring poses.
-  MotionDescriptor between{50.0, 500.0, 500.0, degToRad(30.0), degToRad(300.0), degToRad(300.0)};
+  MotionDescriptor between{100.0, 1000.0, 1000.0, degToRad(90.0), degToRad(900.0), degToRad(900.0)};
   /// At rest this long before measuring: the servo and the links settle (s, in [0, 10]).
-  double settle_s = 0.2;
+  double settle_s = 0.1;
   /// A move that has not ended after this long fails (s, in (0, 600]).
   double move_timeout_s = 60.0;
 

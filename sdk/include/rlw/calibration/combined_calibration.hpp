@@ -8,7 +8,8 @@
 //   measurement — at several head positions over the spot (offsets in the x-y plane of L), one
 //     camera image gives T_L_R (eq. 4.71): the spot's centre of gravity after thresholding and
 //     erosion with a circular mask is ^L P_R's x and y, the line's angle by dilation,
-//     skeletonisation and the Hough transform (4.72–4.73) its rotation about z; ^L P_R's z is −d
+//     skeletonisation and the Hough transform (4.72–4.73), refined by a straight-line fit through
+//     the thresholded line, its rotation about z; ^L P_R's z is −d
 //     (the surface is at the pilot focus, d above it the YAG focus); averaged profiles give T_E_S
 //     (4.50–4.62); T_L_S = T_L_R · T_R_E · T_E_S (4.70), averaged over the positions.
 // No robot pose enters T_L_S: errors of the robot's model do not reach it (4.4; a test shows it).
@@ -37,7 +38,9 @@ struct CombinedImageProcessing {
   int erosion_diameter_px = 15;  ///< figure 4.33: above the line's width, below the spot's diameter
   double hough_half_range_rad = degToRad(10.0);  ///< figure 4.35: ±10° about the expected angle ...
   double hough_resolution_rad = degToRad(0.1);   ///< ... at 0.1°
-  double refine_band_px = 2.0;   ///< the skeleton pixels this near the Hough line refine its angle
+  /// The thresholded line's pixels this near the Hough line refine its angle (RLW's addition: the
+  /// accumulator's 0.1° would be 0.1 mm at the sensor, 55 mm along the line).
+  double refine_band_px = 6.0;
 
   Status validate() const noexcept;
 };

@@ -10,8 +10,9 @@
 //      the reflection tilts the head normal to the mirror (FocusNormalScan); the aligned pose
 //      defines the object's plane and the optical axis in the image;
 //   3. position (4.39–4.46): back over the pinhole in that plane, rotations of up to 20° about
-//      the nominal pilot origin in eight directions; the pinhole's image gives the focus position
-//      in P^n, which moves P^n; repeated until the move is below position_threshold_mm;
+//      the nominal pilot origin in eight directions, and two about its axis; the pinhole's image
+//      gives the focus position in P^n, which moves P^n; repeated until the move is below
+//      position_threshold_mm;
 //   4. the pilot-to-YAG focal offset d (4.2.3, step 4): spot welds fired through ILaser at several
 //      heights on the anodised plate, each imaged in focus; the smallest spot (a parabola through
 //      their areas) is where the YAG focus met the plate.
@@ -45,19 +46,24 @@ struct LaserToolCalibrationConfig {
   double head_rz_rad = 0.0;
   CalibrationMotion motion;
 
-  // Step 1: translations of ±translation_xy_mm along x and y and ±translation_z_mm along z of P^n.
-  double translation_xy_mm = 1.5;
-  double translation_z_mm = 3.0;
+  // Step 1: translations of translation_xy_mm along ±x, ±y and the four diagonals, and of
+  // ±translation_z_mm and half that along z of P^n; from the second iteration on, with the pinhole
+  // brought to the image's centre, translation_xy_centred_mm in x and y.
+  double translation_xy_mm = 1.0;
+  double translation_xy_centred_mm = 3.0;
+  double translation_z_mm = 5.0;
   int orientation_max_iterations = 4;
-  double orientation_threshold_rad = degToRad(0.005);
+  double orientation_threshold_rad = degToRad(0.01);
 
   // Step 2.
   FocusNormalScan focus;
 
   // Step 3: `rotation_count` rotations of `rotation_angle_rad` about axes in the x-y plane of P^n,
-  // equally spaced in direction.
+  // equally spaced in direction (the thesis), and two of ±axial_rotation_rad about its z axis (RLW:
+  // they show the focus' lateral position through sin θ, the tilts only through 1 − cos θ; 0: none).
   int rotation_count = 8;
   double rotation_angle_rad = degToRad(20.0);
+  double axial_rotation_rad = degToRad(20.0);
   int position_max_iterations = 4;
   double position_threshold_mm = 0.005;
 

@@ -38,6 +38,10 @@ struct PilotOrientationFit {
 Result<PilotOrientationFit> fitPilotOrientation(std::span<const Eigen::Vector3d> translations_mm,
                                                 std::span<const Eigen::Vector2d> displacements_px);
 
+/// Eq. 4.31–4.32: the frame with z axis `z_a` (in N) whose x is the nominal's as nearly as z_a
+/// allows — the laser frame's convention, since the beam has no x of its own.
+Eigen::Matrix3d frameWithAxis(const Eigen::Matrix3d& R_N_Pn, const Eigen::Vector3d& z_a) noexcept;
+
 /// R_N_Pa of eq. 4.30–4.32 from the nominal R_N_Pn and the fit's R_C_Pn.
 Eigen::Matrix3d actualPilotOrientation(const Eigen::Matrix3d& R_N_Pn, const Eigen::Matrix3d& R_C_Pn) noexcept;
 

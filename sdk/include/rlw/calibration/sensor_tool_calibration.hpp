@@ -2,7 +2,9 @@
 // reference implementation of ICalibration for T_N_S (docs/calibration.md).
 //
 // The sensor is put in about 13 poses over the two-edge object (TwoEdgeObject at T_B_E): rotations
-// about the nominal sensor origin at T_E_S_centre. At each, ten profiles are averaged into the
+// about the nominal sensor origin at T_E_S_centre, the object's place corrected after the first
+// pose of each iteration from what the sensor saw there (so that a large initial error of the
+// tool, the placement or the robot leaves the poses centred on the object). At each, ten profiles are averaged into the
 // intersections P1–P3 (profile_intersections.hpp) and the object's pose T_S_E (eq. 4.50–4.62,
 // edge_object_pose.hpp); the flange pose comes from the robot (Here, the controller's nominal
 // model). Park and Martin's least squares solves A X = X B over the consecutive poses (4.63–4.69,
@@ -43,9 +45,12 @@ struct SensorToolCalibrationConfig {
   std::vector<EulerXyz> rotations = defaultSensorCalibrationRotations();
   int profiles_per_pose = 10;
   HandEyeSolver solver = HandEyeSolver::kTranslation;
+  /// Converged when an iteration moves the estimate less than these (the sensor's noise moves it
+  /// by about 0.01 mm; the full solution's rotation by about 0.1°, which the thesis avoids by
+  /// keeping the nominal rotation).
   int max_iterations = 4;
-  double threshold_mm = 0.005;
-  double threshold_rad = degToRad(0.01);
+  double threshold_mm = 0.02;
+  double threshold_rad = degToRad(0.25);
   /// Points this near a kink of the profile are left out of the line fits.
   double kink_margin_mm = 0.3;
   CalibrationMotion motion;

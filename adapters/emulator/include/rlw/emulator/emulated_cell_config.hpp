@@ -20,6 +20,7 @@
 #include "rlw/kinematics/robot_spec.hpp"
 #include "rlw/motion/motion_controller.hpp"
 #include "rlw/seam/seam_model.hpp"
+#include "rlw/sensor/solid_profile.hpp"
 
 namespace rlw {
 
@@ -41,6 +42,9 @@ struct EmulatedCellConfig {
   Pose T_N_S = referenceSensorTool();
   /// The seams of the scene, in B; the sensor reports the first it is onsheet on. May be empty.
   std::vector<SeamModel> seams = defaultSeams();
+  /// Solids of the scene, in B (the calibration objects: rlw/emulator/calibration_scene.hpp): with
+  /// sensor.send_profile, a profile falls on them before it falls on a seam. Empty by default.
+  std::vector<ConvexSolid> solids;
   /// The laser-line seam sensor: spec, timing, faults, modes.
   EmulatedSensorConfig sensor;
   /// Motor-to-link elasticity of every joint: the encoders measure the motors, the tools follow
