@@ -2,7 +2,7 @@
 # them and what they measured).
 file(GLOB RLW_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(rlw_bench ${RLW_BENCH_SOURCES})
-target_link_libraries(rlw_bench PRIVATE rlw::sdk benchmark::benchmark benchmark::benchmark_main rlw_compile_options)
+target_link_libraries(rlw_bench PRIVATE rlw::sdk rlw::emulator benchmark::benchmark benchmark::benchmark_main rlw_compile_options)
 
 # A smoke run in the test suite: every benchmark runs briefly, so a broken benchmark fails CI.
 # (Speed is never asserted by a test; docs/performance.md has the measured figures.)

@@ -2,9 +2,11 @@
 # The commands live in a library so that the tool's tests can run them in-process.
 file(GLOB RLW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM RLW_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+# libpng (Debian libpng-dev) writes the camera images of `rlw sim calibrate --save-images`.
+find_package(PNG REQUIRED)
 add_library(rlw_cli STATIC ${RLW_CLI_SOURCES})
 target_include_directories(rlw_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rlw_cli PUBLIC rlw::sdk rlw::emulator rlw::conformance rlw::conformance_adapters PRIVATE rlw_compile_options)
+target_link_libraries(rlw_cli PUBLIC rlw::sdk rlw::emulator rlw::conformance rlw::conformance_adapters PRIVATE PNG::PNG rlw_compile_options)
 
 add_executable(rlw main.cpp)
 target_link_libraries(rlw PRIVATE rlw_cli rlw_compile_options)

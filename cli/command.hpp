@@ -74,5 +74,6 @@ extern const Command kConformanceCommand;
 extern const Command kSimMotionCommand;
 extern const Command kSimSyncCommand;
 extern const Command kSimSyncSweepCommand;
+extern const Command kSimCalibrateCommand;
 
 }  // namespace rlw::cli

@@ -21,7 +21,7 @@ std::span<const Command* const> commands() {
   static const Command* const kAll[] = {&kKinFkCommand, &kKinIkCommand, &kSeamPointsCommand,
                                         &kSensorMeasureCommand, &kDemoCommand,
                                         &kConformanceCommand, &kSimMotionCommand,
-                                        &kSimSyncCommand, &kSimSyncSweepCommand};
+                                        &kSimSyncCommand, &kSimSyncSweepCommand, &kSimCalibrateCommand};
   return kAll;
 }
 

@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libasio-dev libfmt-dev
   libprotobuf-dev protobuf-compiler
   libgtest-dev libgmock-dev libbenchmark-dev
+  libpng-dev
   ccache mold
 )
 

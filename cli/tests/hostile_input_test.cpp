@@ -431,6 +431,7 @@ TEST(HostileProcess, AFullStandardOutputIsAFailureForEveryCommand) {
       {"sim", "motion", "--scenario", "line"},
       {"sim", "sync"},
       {"sim", "sync-sweep", "--frequencies-hz", "1.5"},
+      {"sim", "calibrate", "--procedure", "sensor-tool"},
       {"conformance", "--robot", "emulator", "--sensor", "emulator", "--profile", "Cell.Sync"},
       {"--version"},
   };
@@ -450,6 +451,7 @@ TEST(HostileProcess, FilesOnAFullDeviceAreFailuresNamingTheFile) {
       {{"sim", "motion", "--scenario", "line", "--csv", "/dev/full"}, "--csv '/dev/full'"},
       {{"sim", "motion", "--scenario", "corner", "--svg", "/dev/full"}, "--svg '/dev/full'"},
       {{"sim", "sync-sweep", "--frequencies-hz", "1.5", "--svg", "/dev/full"}, "--svg '/dev/full'"},
+      {{"sim", "calibrate", "--procedure", "sensor-tool", "--dump-poses", "/dev/full"}, "--dump-poses '/dev/full'"},
   };
   for (const auto& [args, file] : runs) {
     const ProcessOutcome o = runTool(args);
@@ -485,6 +487,7 @@ TEST(HostileProcess, TheMostWorkTheOptionsAcceptStaysWithinAFewHundredMegabytes)
       {"seam", "points", "--seam", "curved-sine", "--spacing-mm", "0.01"},
       {"demo", "--step-mm", "0.01", "--trace"},
       {"sim", "sync", "--freq-hz", "0.1"},
+      {"sim", "calibrate", "--procedure", "combined", "--robot-errors", "encoder-offsets"},
   };
   for (const std::vector<std::string>& args : heaviest) {
     const ProcessOutcome o = runTool(args, "/dev/null", "/dev/null", 120);

@@ -69,7 +69,9 @@ StepStatus spotAndLine(Session& session, const Image& image, const CombinedImage
       }
     }
   }
-  const BinaryImage skeleton = skeletonise(dilate3x3(line_only));
+  const BinaryImage dilated = dilate3x3(line_only);
+  session.show(label + "-dilated", toImage(dilated));
+  const BinaryImage skeleton = skeletonise(dilated);
   session.show(label + "-skeleton", toImage(skeleton));
   // The expected direction of x_R in the image, and the Hough range about it.
   const Eigen::Vector2d dir_px = camera.pixelOf(Eigen::Vector2d(std::cos(expected_angle_in_pilot_rad),

@@ -28,6 +28,11 @@ std::vector<EulerXyz> defaultSensorCalibrationRotations() {
           r(7, 6, 0),   r(-7, 6, 0), r(7, -6, 0),  r(-7, -6, 0), r(5, 0, 10), r(-5, 0, -10)};
 }
 
+std::vector<Eigen::Vector3d> defaultSensorSearchOffsets() {
+  return {{0.0, 1.5, 0.0},  {0.0, -1.5, 0.0}, {0.0, 3.0, 0.0},  {0.0, -3.0, 0.0}, {0.0, 4.5, 0.0},
+          {0.0, -4.5, 0.0}, {1.5, 0.0, 0.0},  {-1.5, 0.0, 0.0}, {0.0, 0.0, 1.5},  {0.0, 0.0, -1.5}};
+}
+
 Status SensorToolCalibrationConfig::validate() const noexcept {
   if (Status s = motion.validate(); !s) return s;
   if (rotations.size() < 3 || rotations.size() > 100) {
@@ -52,6 +57,16 @@ Status SensorToolCalibrationConfig::validate() const noexcept {
   if (!(kink_margin_mm >= 0.0 && kink_margin_mm <= 2.0)) {
     return Error::format(ErrorKind::kInvalidArgument, "kink_margin_mm {} is out of range; allowed [0, 2] mm",
                          kink_margin_mm);
+  }
+  if (search_offsets_mm.size() > 20) {
+    return Error::format(ErrorKind::kInvalidArgument, "search_offsets_mm: {} offsets; allowed at most 20",
+                         search_offsets_mm.size());
+  }
+  for (const Eigen::Vector3d& o : search_offsets_mm) {
+    if (!(o.allFinite() && o.norm() <= 7.0)) {
+      return Error(ErrorKind::kInvalidArgument,
+                   "search_offsets_mm: each offset is at most 7 mm, half the laser line, from the first pose");
+    }
   }
   for (const EulerXyz& e : rotations) {
     if (!(std::abs(e.rx) <= degToRad(30.0) && std::abs(e.ry) <= degToRad(30.0) && std::abs(e.rz) <= degToRad(45.0))) {
@@ -115,7 +130,43 @@ CalibrationResult SensorToolCalibration::run(const CalibrationCell& cell, const 
                                                                config_.profiles_per_pose, config_.object, alpha,
                                                                T_E_S_target, config_.kink_margin_mm,
                                                                fmt::format("pose {}", j), measured)) {
-        return finish(s);
+        if (!(iteration == 1 && j == 0 && s->failure == CalibrationFailure::kObjectNotInView)) return finish(s);
+        // The first pose misses the object: look for it around there, correct its place from where
+        // it is seen, and make the first pose again.
+        bool found = false;
+        for (std::size_t k = 0; k < config_.search_offsets_mm.size() && !found; ++k) {
+          const Pose T_E_S_search = T_E_S_target * Pose::translation(config_.search_offsets_mm[k]);
+          if (StepStatus m = session.moveTo(CalibrationStep::kSensorPoses, sensor_tool, T_B_E * T_E_S_search)) {
+            return finish(m);
+          }
+          calibration_detail::EdgeMeasurement seen;
+          if (StepStatus e = calibration_detail::measureEdgeObject(
+                  session, CalibrationStep::kSensorPoses, config_.profiles_per_pose, config_.object, alpha,
+                  T_E_S_search, config_.kink_margin_mm, fmt::format("search {}", k + 1), seen)) {
+            if (e->failure != CalibrationFailure::kObjectNotInView) return finish(e);
+            continue;
+          }
+          Pose T_B_N_seen;
+          if (StepStatus h = session.here(CalibrationStep::kSensorPoses, Tool{"flange", Pose()}, T_B_N_seen)) {
+            return finish(h);
+          }
+          T_B_E = T_B_N_seen * sensor_tool.T_N_T * seen.T_E_S.inverse();
+          found = true;
+        }
+        if (!found) {
+          s->detail = Error::format(s->detail.kind(), "{}; nor at any of the {} search offsets around it",
+                                    s->detail.message(), config_.search_offsets_mm.size());
+          return finish(s);
+        }
+        if (StepStatus m = session.moveTo(CalibrationStep::kSensorPoses, sensor_tool, T_B_E * T_E_S_target)) {
+          return finish(m);
+        }
+        if (StepStatus again = calibration_detail::measureEdgeObject(session, CalibrationStep::kSensorPoses,
+                                                                     config_.profiles_per_pose, config_.object, alpha,
+                                                                     T_E_S_target, config_.kink_margin_mm,
+                                                                     "pose 0, after the search", measured)) {
+          return finish(again);
+        }
       }
       Pose T_B_N;
       if (StepStatus s = session.here(CalibrationStep::kSensorPoses, Tool{"flange", Pose()}, T_B_N)) return finish(s);

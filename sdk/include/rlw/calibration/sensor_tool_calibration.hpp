@@ -4,7 +4,8 @@
 // The sensor is put in about 13 poses over the two-edge object (TwoEdgeObject at T_B_E): rotations
 // about the nominal sensor origin at T_E_S_centre, the object's place corrected after the first
 // pose of each iteration from what the sensor saw there (so that a large initial error of the
-// tool, the placement or the robot leaves the poses centred on the object). At each, ten profiles are averaged into the
+// tool, the placement or the robot leaves the poses centred on the object; where the first pose
+// misses the object, a bounded search around it finds it). At each, ten profiles are averaged into the
 // intersections P1–P3 (profile_intersections.hpp) and the object's pose T_S_E (eq. 4.50–4.62,
 // edge_object_pose.hpp); the flange pose comes from the robot (Here, the controller's nominal
 // model). Park and Martin's least squares solves A X = X B over the consecutive poses (4.63–4.69,
@@ -15,6 +16,8 @@
 #include <memory>
 #include <string_view>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "rlw/calibration/calibration_motion.hpp"
 #include "rlw/calibration/hand_eye.hpp"
@@ -33,6 +36,10 @@ namespace rlw {
 /// with ±5° about x.
 std::vector<EulerXyz> defaultSensorCalibrationRotations();
 
+/// The search of the object around the first pose: along the laser line (y_S) by ±1.5, ±3 and
+/// ±4.5 mm, across it (x_S) and in height (z_S) by ±1.5 mm.
+std::vector<Eigen::Vector3d> defaultSensorSearchOffsets();
+
 struct SensorToolCalibrationConfig {
   /// The nominal sensor tool, from the head's dimensions (4.3.3, "Considerations").
   Pose T_N_S_nominal = referenceSensorTool();
@@ -43,6 +50,11 @@ struct SensorToolCalibrationConfig {
   /// top face 1 mm above the middle of the height range.
   Pose T_E_S_centre = Pose::translation(5.5, 0.0, -3.0);
   std::vector<EulerXyz> rotations = defaultSensorCalibrationRotations();
+  /// Where the first pose does not show the object (the tool, the placement and the robot's own
+  /// errors add up to more than the faces' width), the sensor looks for it at these offsets of the
+  /// centre pose in S, in this order, until one shows it; the object's place is corrected from
+  /// there, and the first pose made again. Empty: no search.
+  std::vector<Eigen::Vector3d> search_offsets_mm = defaultSensorSearchOffsets();
   int profiles_per_pose = 10;
   HandEyeSolver solver = HandEyeSolver::kTranslation;
   /// Converged when an iteration moves the estimate less than these (the sensor's noise moves it
