@@ -303,7 +303,7 @@ const Command kSimCalibrateCommand = {
     "(the flange from the controller's nominal model, the object as measured from the profile), so\n"
     "AX = XB can be checked with other tools. --save-images writes every camera image and, for the\n"
     "combined procedure, the image-processing stages (thresholded, eroded, dilated, skeleton) as\n"
-    "numbered PNG files (640 x 480, gray; a laser tool calibration takes about 100).\n"
+    "numbered PNG files (640 x 480, gray; a laser tool calibration takes 105 images).\n"
     "Errors: a bad option, or an option the procedure does not use, exits 2; a calibration that fails\n"
     "(the step and why) or a file that cannot be written exits 1. A whole calibration is a few seconds\n"
     "in the release build (docs/performance.md).",
