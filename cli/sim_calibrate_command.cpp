@@ -305,8 +305,8 @@ const Command kSimCalibrateCommand = {
     "combined procedure, the image-processing stages (thresholded, eroded, dilated, skeleton) as\n"
     "numbered PNG files (640 x 480, gray; a laser tool calibration takes 105 images).\n"
     "Errors: a bad option, or an option the procedure does not use, exits 2; a calibration that fails\n"
-    "(the step and why) or a file that cannot be written exits 1. A whole calibration is a few seconds\n"
-    "in the release build (docs/performance.md).",
+    "(the step and why) or a file that cannot be written exits 1. A whole calibration takes 0.04 to\n"
+    "0.3 s in the release build, about 2 s more with --save-images (docs/performance.md).",
     sim_calibrate_command::kOptions,
     sim_calibrate_command::run};
 
