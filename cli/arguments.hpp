@@ -98,6 +98,12 @@ struct OptionSpec {
     o.max_count = max_count;
     return o;
   }
+  /// A non-negative integer up to `max` (a port, a count).
+  static constexpr OptionSpec integer(std::string_view name, std::string_view help, std::uint64_t max) {
+    OptionSpec o{name, true, help, OptionType::kInteger};
+    o.max_integer = max;
+    return o;
+  }
   /// A seed of the random generators: any 64-bit unsigned integer.
   static constexpr OptionSpec seed(std::string_view help) {
     OptionSpec o{"seed", true, help, OptionType::kInteger};

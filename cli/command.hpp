@@ -74,6 +74,7 @@ extern const Command kConformanceCommand;
 extern const Command kSimMotionCommand;
 extern const Command kSimSyncCommand;
 extern const Command kSimSyncSweepCommand;
+extern const Command kServeCommand;
 extern const Command kSimCalibrateCommand;
 
 }  // namespace rlw::cli

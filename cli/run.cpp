@@ -21,7 +21,8 @@ std::span<const Command* const> commands() {
   static const Command* const kAll[] = {&kKinFkCommand, &kKinIkCommand, &kSeamPointsCommand,
                                         &kSensorMeasureCommand, &kDemoCommand,
                                         &kConformanceCommand, &kSimMotionCommand,
-                                        &kSimSyncCommand, &kSimSyncSweepCommand, &kSimCalibrateCommand};
+                                        &kSimSyncCommand, &kSimSyncSweepCommand, &kSimCalibrateCommand,
+                                        &kServeCommand};
   return kAll;
 }
 
