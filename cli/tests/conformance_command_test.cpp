@@ -21,7 +21,7 @@ TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
   const auto json = parseJson(o.out);
   const auto& f = json.fields();
   EXPECT_EQ(f.at("verdict").string_value(), "pass");
-  EXPECT_EQ(f.at("suite_version").string_value(), "0.3.0");
+  EXPECT_EQ(f.at("suite_version").string_value(), "0.4.0");
   EXPECT_FALSE(f.at("sdk_version").string_value().empty());
   EXPECT_FALSE(f.at("git_revision").string_value().empty());
   const auto& adapters = f.at("adapters").list_value().values();

@@ -236,17 +236,22 @@ Result<ConformanceReport> runConformance(const RunOptions& options) {
     }
     chosen.push_back(*p);
   }
+  // A cell profile the build does not register for a robot and sensor adapter pair is an error when
+  // it was asked for by name, and left out of the default (every profile the adapters have).
+  const bool by_default = options.profiles.empty();
   std::string filter;
   std::vector<std::string> profile_names;
   for (const Profile& p : chosen) {
-    profile_names.emplace_back(p.name);
+    bool runs = false;
     for (const std::string& a : options.adapters) {
       if (!p.needs_sensor) {
         filter += (filter.empty() ? "" : ":") + a + "/" + std::string(p.suite) + ".*";
+        runs = true;
         continue;
       }
       for (const std::string& sensor : options.sensors) {
         if (!cellRegistered(p, a, sensor)) {
+          if (by_default) continue;
           return Error::format(
               ErrorKind::kNotFound,
               "this build registers no cell of robot adapter '{}' with sensor adapter '{}' for "
@@ -255,8 +260,13 @@ Result<ConformanceReport> runConformance(const RunOptions& options) {
         }
         filter +=
             fmt::format("{}{}/{}.*/*{}{}", filter.empty() ? "" : ":", a, p.suite, kCellNameSeparator, sensor);
+        runs = true;
       }
     }
+    if (runs) profile_names.emplace_back(p.name);
+  }
+  if (filter.empty()) {
+    return Error(ErrorKind::kNotFound, "this build registers none of the profiles for these adapters");
   }
   return runForked(filter, profile_names);
 }
