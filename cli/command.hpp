@@ -78,5 +78,6 @@ extern const Command kSimSyncSweepCommand;
 extern const Command kSimTeachCommand;
 extern const Command kSimTrackCommand;
 extern const Command kServeCommand;
+extern const Command kSimCalibrateCommand;
 
 }  // namespace rlw::cli

@@ -21,7 +21,7 @@ std::span<const Command* const> commands() {
   static const Command* const kAll[] = {&kKinFkCommand, &kKinIkCommand, &kSeamPointsCommand,
                                         &kSensorMeasureCommand, &kDemoCommand,
                                         &kConformanceCommand, &kConformanceVerifyCommand, &kSimMotionCommand,
-                                        &kSimSyncCommand, &kSimSyncSweepCommand,
+                                        &kSimSyncCommand, &kSimSyncSweepCommand, &kSimCalibrateCommand,
                                         &kSimTeachCommand, &kSimTrackCommand, &kServeCommand};
   return kAll;
 }

@@ -63,7 +63,7 @@ set(CPACK_DEBIAN_PACKAGE_NAME rlw-dev)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "libeigen3-dev (>= 3.4), libfmt-dev, libprotobuf-dev, protobuf-compiler, libgtest-dev, libgmock-dev, libssl-dev, cmake (>= 3.25)")
+  "libeigen3-dev (>= 3.4), libfmt-dev, libprotobuf-dev, protobuf-compiler, libgtest-dev, libgmock-dev, libssl-dev, libpng-dev, cmake (>= 3.25)")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 include(CPack)
 

@@ -21,7 +21,7 @@ TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
   const auto json = parseJson(o.out);
   const auto& f = json.fields();
   EXPECT_EQ(f.at("verdict").string_value(), "pass");
-  EXPECT_EQ(f.at("suite_version").string_value(), "0.3.0");
+  EXPECT_EQ(f.at("suite_version").string_value(), "0.4.0");
   EXPECT_FALSE(f.at("sdk_version").string_value().empty());
   EXPECT_FALSE(f.at("git_revision").string_value().empty());
   const auto& adapters = f.at("adapters").list_value().values();
@@ -199,7 +199,7 @@ TEST(Conformance, UnknownNamesAreUsageErrorsListingWhatIsAllowed) {
   EXPECT_EQ(
       profile.err,
       "rlw conformance: not_found: --profile: unknown profile 'Robot.Dance'; profiles are: Robot.Motion, "
-      "Cell.Sync, Cell.Tracking\n");
+      "Cell.Sync, Cell.Calibration, Cell.Tracking\n");
   const Outcome sensor = runRlw({"conformance", "--robot", "emulator", "--sensor", "falldorf"});
   EXPECT_EQ(sensor.code, 2);
   EXPECT_EQ(

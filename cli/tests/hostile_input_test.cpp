@@ -531,6 +531,7 @@ TEST(HostileProcess, AFullStandardOutputIsAFailureForEveryCommand) {
       {"sim", "motion", "--scenario", "line"},
       {"sim", "sync"},
       {"sim", "sync-sweep", "--frequencies-hz", "1.5"},
+      {"sim", "calibrate", "--procedure", "sensor-tool"},
       {"sim", "teach", "--seam", "sine", "--algorithm", "polyfit"},
       {"sim", "track", "--seam", "line", "--mode", "realtime-track"},
       {"conformance", "--robot", "emulator", "--sensor", "emulator", "--profile", "Cell.Sync"},
@@ -552,6 +553,7 @@ TEST(HostileProcess, FilesOnAFullDeviceAreFailuresNamingTheFile) {
       {{"sim", "motion", "--scenario", "line", "--csv", "/dev/full"}, "--csv '/dev/full'"},
       {{"sim", "motion", "--scenario", "corner", "--svg", "/dev/full"}, "--svg '/dev/full'"},
       {{"sim", "sync-sweep", "--frequencies-hz", "1.5", "--svg", "/dev/full"}, "--svg '/dev/full'"},
+      {{"sim", "calibrate", "--procedure", "sensor-tool", "--dump-poses", "/dev/full"}, "--dump-poses '/dev/full'"},
       {{"sim", "track", "--seam", "line", "--mode", "realtime-track", "--csv", "/dev/full"}, "--csv '/dev/full'"},
       {{"sim", "track", "--seam", "corner", "--mode", "realtime-teach", "--svg", "/dev/full"}, "--svg '/dev/full'"},
   };
@@ -589,6 +591,7 @@ TEST(HostileProcess, TheMostWorkTheOptionsAcceptStaysWithinAFewHundredMegabytes)
       {"seam", "points", "--seam", "curved-sine", "--spacing-mm", "0.01"},
       {"demo", "--step-mm", "0.01", "--trace"},
       {"sim", "sync", "--freq-hz", "0.1"},
+      {"sim", "calibrate", "--procedure", "combined", "--robot-errors", "encoder-offsets"},
       {"sim", "teach", "--seam", "corner", "--algorithm", "tractrix", "--robot-errors", "link-angles"},
       {"sim", "track", "--seam", "corner", "--mode", "realtime-teach", "--robot-errors", "link-angles", "--compensate",
        "--csv", "/dev/null", "--svg", "/dev/null"},

@@ -221,23 +221,12 @@ Result<ConformanceReport> runConformance(const RunOptions& options) {
                            name, joined(sensors));
     }
   }
-  std::vector<Profile> chosen;
+  // By default every profile; a cell profile the build does not register for the chosen robot and
+  // sensor adapters (the adapter remote has no Cell.Calibration or Cell.Tracking yet) is left out of
+  // the default and an error when it is asked for by name.
   const bool by_default = options.profiles.empty();
-  if (by_default) {
-    // Every robot profile, and every cell profile some chosen robot and sensor adapter register
-    // (the remote adapter registers no Cell.Tracking yet); one named with --profile must be there.
-    for (const Profile& p : profiles()) {
-      if (!p.needs_sensor) {
-        chosen.push_back(p);
-        continue;
-      }
-      bool registered = false;
-      for (const std::string& a : options.adapters) {
-        for (const std::string& sensor : options.sensors) registered = registered || cellRegistered(p, a, sensor);
-      }
-      if (registered) chosen.push_back(p);
-    }
-  }
+  std::vector<Profile> chosen;
+  if (by_default) chosen.assign(profiles().begin(), profiles().end());
   for (const std::string& name : options.profiles) {
     const Result<Profile> p = findProfile(name);
     if (!p.ok()) return p.error();
@@ -253,15 +242,16 @@ Result<ConformanceReport> runConformance(const RunOptions& options) {
   std::string filter;
   std::vector<std::string> profile_names;
   for (const Profile& p : chosen) {
-    profile_names.emplace_back(p.name);
+    bool runs = false;
     for (const std::string& a : options.adapters) {
       if (!p.needs_sensor) {
         filter += (filter.empty() ? "" : ":") + a + "/" + std::string(p.suite) + ".*";
+        runs = true;
         continue;
       }
       for (const std::string& sensor : options.sensors) {
-        if (by_default && !cellRegistered(p, a, sensor)) continue;
         if (!cellRegistered(p, a, sensor)) {
+          if (by_default) continue;
           return Error::format(
               ErrorKind::kNotFound,
               "this build registers no cell of robot adapter '{}' with sensor adapter '{}' for "
@@ -270,8 +260,13 @@ Result<ConformanceReport> runConformance(const RunOptions& options) {
         }
         filter +=
             fmt::format("{}{}/{}.*/*{}{}", filter.empty() ? "" : ":", a, p.suite, kCellNameSeparator, sensor);
+        runs = true;
       }
     }
+    if (runs) profile_names.emplace_back(p.name);
+  }
+  if (filter.empty()) {
+    return Error(ErrorKind::kNotFound, "this build registers none of the profiles for these adapters");
   }
   return runForked(filter, profile_names);
 }

@@ -158,7 +158,7 @@ TEST(Runner, RefusesUnknownNamesAndListsTheAllowedOnes) {
   const Result<ConformanceReport> profile = runConformance({{"emulator"}, {"Robot.Nothing"}});
   ASSERT_FALSE(profile.ok());
   EXPECT_EQ(profile.error().message(),
-            "unknown profile 'Robot.Nothing'; profiles are: Robot.Motion, Cell.Sync, Cell.Tracking");
+            "unknown profile 'Robot.Nothing'; profiles are: Robot.Motion, Cell.Sync, Cell.Calibration, Cell.Tracking");
   EXPECT_EQ(runConformance({}).error().kind(), ErrorKind::kInvalidArgument);
 }
 
