@@ -102,6 +102,10 @@ Result<TrackingCellUnderTest> makeEmulatedTrackingCell(const RobotSpec& arm, con
     for (const WeldSample& w : c->weldRecord()) focal.push_back({w.t_ns, w.focal_point_mm});
     return focal;
   };
+  out.owner = cell;
+  return out;
+}
+
 // The emulated cell set up for calibration (docs/emulator.md, "Calibration"): its own robot is the
 // nominal one; with robot errors, the encoder offsets of thesis 4.3.5 (the error model that also
 // turns the tool).

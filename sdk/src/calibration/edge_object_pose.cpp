@@ -30,7 +30,7 @@ Result<Eigen::Vector3d> solveEdgeDistances(const std::array<Eigen::Vector3d, 3>&
                                            const std::array<Eigen::Vector3d, 3>& n_E, const Eigen::Vector3d& t0_mm,
                                            int max_iterations) {
   double cos_ij[3];
-  double d2_ij[3];  // the squared distances of eq. 4.53 (ERRATA: d_ij is the squared distance)
+  double d2_ij[3];  // the squared distances of eq. 4.53 (docs/calibration.md: d_ij is the squared distance)
   for (int k = 0; k < 3; ++k) {
     const int i = kPairs[k][0];
     const int j = kPairs[k][1];

@@ -1,5 +1,5 @@
 // two_edge_object_test.cpp — the two-edge object, its profile, the intersections P1–P3 and the
-// sensor's pose from them (thesis 4.3.2, eq. 4.50–4.62; ERRATA eq. 4.53), against the laser plane
+// sensor's pose from them (thesis 4.3.2, eq. 4.50–4.62; erratum of eq. 4.53 in docs/calibration.md), against the laser plane
 // cut with the object's edges directly.
 #include <array>
 #include <cmath>

@@ -1,6 +1,6 @@
 // rlw/conformance/calibration_cell_under_test.hpp — how the abstract suite of the profile
 // Cell.Calibration (thesis ch. 4) gets a cell to calibrate and the calibration to certify
-// (GUIDE, "Conformance"; docs/conformance.md, "Cell.Calibration").
+// (docs/conformance.md; docs/conformance.md, "Cell.Calibration").
 //
 // A calibration cell is a robot with the welding head on its flange — the coaxial camera and the
 // laser, the seam sensor — and the three calibration objects in reach. The suite reaches it
