@@ -34,13 +34,13 @@ class Canvas {
   // Blends `level` in with the coverage.
   void blend(int u, int v, double level, double coverage) noexcept {
     float& p = v_[static_cast<std::size_t>(v) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(u)];
-    const double old = p;
+    const double old = static_cast<double>(p);
     p = static_cast<float>(old + (level - old) * coverage);
   }
   // Keeps the brighter of the pixel and `level` blended in (light adds; it does not cover).
   void lighten(int u, int v, double level, double coverage) noexcept {
     float& p = v_[static_cast<std::size_t>(v) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(u)];
-    const double old = p;
+    const double old = static_cast<double>(p);
     p = static_cast<float>(std::max(old, old + (level - old) * coverage));
   }
   const std::vector<float>& values() const noexcept { return v_; }
