@@ -77,6 +77,7 @@ extern const Command kSimSyncCommand;
 extern const Command kSimSyncSweepCommand;
 extern const Command kSimTeachCommand;
 extern const Command kSimTrackCommand;
+extern const Command kSimWeldCommand;
 extern const Command kServeCommand;
 extern const Command kSimCalibrateCommand;
 

@@ -194,7 +194,7 @@ const Command kConformanceCommand = {
     "JSON certificate (suite, SDK and git versions, the robot and sensor adapters, every check with\n"
     "its verdict and its figures against their thresholds) on standard output, or writes it to\n"
     "--json FILE; prints a readable summary, one line per check and per figure, on standard error;\n"
-    "writes JUnit XML to --junit FILE. Exit code 0 when every check passed or was skipped, 1 when\n"
+    "writes JUnit XML to --junit FILE. Exit code 0 when every check passed or was not verified, 1 when\n"
     "one failed or a file could not be written, 2 for an unknown robot, sensor or profile, a cell\n"
     "profile without --sensor, or a --sensor no chosen profile uses. Files are written whole or not at\n"
     "all (a temporary file beside them, renamed when complete). Both profiles take about a second\n"

@@ -22,7 +22,7 @@ std::span<const Command* const> commands() {
                                         &kSensorMeasureCommand, &kDemoCommand,
                                         &kConformanceCommand, &kConformanceVerifyCommand, &kSimMotionCommand,
                                         &kSimSyncCommand, &kSimSyncSweepCommand, &kSimCalibrateCommand,
-                                        &kSimTeachCommand, &kSimTrackCommand, &kServeCommand};
+                                        &kSimTeachCommand, &kSimTrackCommand, &kSimWeldCommand, &kServeCommand};
   return kAll;
 }
 

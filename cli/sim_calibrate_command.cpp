@@ -19,6 +19,7 @@
 #include "png_image.hpp"
 #include "rlw/calibration/calibration_procedure.hpp"
 #include "rlw/calibration/hand_eye.hpp"
+#include "rlw/calibration/sensorward_laser_frame.hpp"
 #include "rlw/core/printable_text.hpp"
 #include "rlw/core/units.hpp"
 #include "rlw/emulator/calibration_experiment.hpp"
@@ -252,6 +253,13 @@ int run(const Arguments& args, Io& io) {
   writePoseMmDeg(w, "nominal_mm_deg", r.nominal);
   w.key("position_error_mm").value(r.estimate.distanceTo(calibration.truth));
   w.key("rotation_error_deg").value(radToDeg(r.estimate.angleTo(calibration.truth)));
+  if (procedure == CalibrationProcedure::kCombined) {
+    // In the frame the head defines (thesis 3.4, x_L toward the sensor): what no robot error reaches.
+    const Pose estimate = inSensorwardLaserFrame(r.estimate);
+    const Pose truth = inSensorwardLaserFrame(calibration.truth);
+    w.key("sensorward_position_error_mm").value(estimate.distanceTo(truth));
+    w.key("sensorward_rotation_error_deg").value(radToDeg(estimate.angleTo(truth)));
+  }
   writeIterations(w, r);
   writeResiduals(w, r);
   if (r.focal_offset_mm) w.key("focal_offset_mm").value(*r.focal_offset_mm);
@@ -295,7 +303,9 @@ const Command kSimCalibrateCommand = {
     "   \"nominal_mm_deg\":[..],\"position_error_mm\":..,\"rotation_error_deg\":..,\"iterations\":[{\"step\":..,\n"
     "   \"iteration\":..,\"correction_mm\":..,\"correction_deg\":..,\"residual\":..,\"residual_unit\":..},..],\n"
     "   \"residuals\":[{\"name\",\"value\",\"threshold\"}],\"simulated_s\":..,\"images\":N,\"converged\":true}\n"
-    "(X-Y-Z Euler degrees; position_error_mm the distance to the truth, rotation_error_deg the angle).\n"
+    "(X-Y-Z Euler degrees; position_error_mm the distance to the truth, rotation_error_deg the angle;\n"
+    "combined adds sensorward_position_error_mm and sensorward_rotation_error_deg, the same in the\n"
+    "laser frame turned about its beam toward the sensor, thesis 3.4, which no robot error reaches).\n"
     "Every iteration is reported on standard error as it ends. --robot-errors gives the robot the\n"
     "actual geometry of an error model (the controller keeps the nominal one); --object-place moves\n"
     "the two-edge object to one of the three places of tables 4.4 and 4.5. --dump-poses writes\n"

@@ -66,6 +66,7 @@ int run(const Arguments& args, Io& io) {
   w.key("tool_error").value(toString(e.tool_error));
   w.key("points").value(static_cast<std::uint64_t>(r->taught.buffers.size()));
   w.key("taught_length_mm").value(r->taught.length_mm);
+  w.key("wrist_unwindings").value(static_cast<std::uint64_t>(r->taught.wrist_unwindings));
   writeErrorStatistics(w, "lateral_error_mm", r->score.lateral);
   writeErrorStatistics(w, "focal_error_mm", r->score.focal);
   w.key("duration_s").value(r->duration_s);
@@ -90,7 +91,7 @@ const Command kSimTeachCommand = {
     "(the emulator's truth, docs/tracking.md). --robot-errors gives the arm an actual geometric model\n"
     "(5.6.3), --tool-error mounts the sensor off its nominal tool (5.6.2). Progress on standard\n"
     "error; prints\n"
-    "  {\"completed\":true,\"points\":N,\"taught_length_mm\":..,\"lateral_error_mm\":{\"max\":..,\"rms\":..,\n"
+    "  {\"completed\":true,\"points\":N,\"taught_length_mm\":..,\"wrist_unwindings\":N,\"lateral_error_mm\":{\"max\":..,\"rms\":..,\n"
     "   \"p95\":..},\"focal_error_mm\":{..},\"duration_s\":..,...}\n"
     "duration_s the simulated process time of teaching and re-teaching. When the seam leaves the\n"
     "sensor's field of view teaching ends with the robot at rest: {\"completed\":false,\"error\":..}\n"

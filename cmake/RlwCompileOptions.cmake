@@ -22,9 +22,17 @@ if(RLW_SANITIZE)
   target_link_options(rlw_generated_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Test executables: in the sanitizer (Debug) build their own code is compiled without optimisation
-# — it is 40 % of that build's compile time and little of the tests' run time, which is spent in the
-# libraries, still at -O1 (docs/performance.md, "CI build time").
+# Test executables: their own code is compiled without optimisation in every build — it is 40 % of
+# a build's compile time and little of the tests' run time, which is spent in the libraries, compiled
+# as the build type says (docs/performance.md, "CI time").
 add_library(rlw_test_options INTERFACE)
 target_link_libraries(rlw_test_options INTERFACE rlw_compile_options)
-target_compile_options(rlw_test_options INTERFACE $<$<CONFIG:Debug>:-O0>)
+target_compile_options(rlw_test_options INTERFACE -O0)
+
+# libFuzzer's coverage (RLW_FUZZ): only on the code the protocol's fuzz target explores — the
+# protocol's generated messages, rlw::remote and the harness — so the rest of the sanitizer build
+# is what it would be without fuzzing.
+add_library(rlw_fuzz_coverage_options INTERFACE)
+if(RLW_FUZZ)
+  target_compile_options(rlw_fuzz_coverage_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()

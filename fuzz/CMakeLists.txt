@@ -1,13 +1,15 @@
-# fuzz — libFuzzer targets (RLW_FUZZ=ON, clang only; docs/protocol.md, "Fuzzing"). Every target of
-# the build is instrumented for coverage (-fsanitize=fuzzer-no-link) and checked by AddressSanitizer
-# and UndefinedBehaviorSanitizer; the fuzz target links libFuzzer's main. scripts/fuzz-protocol.sh
-# configures, builds and runs it for a bounded time on the seed corpus.
+# fuzz — libFuzzer targets (RLW_FUZZ=ON with RLW_SANITIZE=ON, clang only; docs/protocol.md,
+# "Fuzzing"). The protocol's code (its messages, rlw::remote, the harness) is instrumented for
+# coverage (-fsanitize=fuzzer-no-link); everything is checked by AddressSanitizer and
+# UndefinedBehaviorSanitizer; the fuzz target links libFuzzer's main. The debug preset builds it and
+# runs it for a bounded time with the other tests; scripts/fuzz-protocol.sh fuzzes longer.
 add_executable(rlw_protocol_fuzz protocol_fuzz.cpp)
 target_include_directories(rlw_protocol_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src/remote)
-target_link_libraries(rlw_protocol_fuzz PRIVATE rlw::remote rlw::emulator rlw_protocol_proto rlw_compile_options)
+target_link_libraries(rlw_protocol_fuzz PRIVATE rlw::remote rlw::emulator rlw_protocol_proto rlw_compile_options
+                                                rlw_fuzz_coverage_options)
 target_link_options(rlw_protocol_fuzz PRIVATE -fsanitize=fuzzer)
 
-# The bounded run of CI (`cmake --workflow --preset fuzz`): RLW_FUZZ_SECONDS of fuzzing from the
+# The bounded run of CI (`cmake --workflow --preset debug`): RLW_FUZZ_SECONDS of fuzzing from the
 # seed corpus, new inputs kept in the build tree; a crash, leak, hang or sanitizer report fails it
 # and leaves the input as build/fuzz/crash-* (or leak-*, timeout-*).
 set(RLW_FUZZ_SECONDS 60 CACHE STRING "How long the ctest run of the fuzz target fuzzes, in seconds")
@@ -20,4 +22,4 @@ add_test(NAME rlw_protocol_fuzz_run
     -DSECONDS=${RLW_FUZZ_SECONDS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.cmake)
 math(EXPR _rlw_fuzz_timeout "${RLW_FUZZ_SECONDS} * 3 + 120")
-set_tests_properties(rlw_protocol_fuzz_run PROPERTIES TIMEOUT ${_rlw_fuzz_timeout})
+set_tests_properties(rlw_protocol_fuzz_run PROPERTIES TIMEOUT ${_rlw_fuzz_timeout} COST ${RLW_FUZZ_SECONDS})

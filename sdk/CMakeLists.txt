@@ -36,5 +36,5 @@ target_compile_definitions(rlw_remote PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED
 target_link_libraries(rlw_remote
   PUBLIC rlw::sdk
   PRIVATE rlw_protocol_proto OpenSSL::SSL OpenSSL::Crypto Threads::Threads $<BUILD_INTERFACE:rlw_compile_options>
-          $<BUILD_INTERFACE:rlw_asio_options>)
+          $<BUILD_INTERFACE:rlw_asio_options> $<BUILD_INTERFACE:rlw_fuzz_coverage_options>)
 set_target_properties(rlw_remote PROPERTIES OUTPUT_NAME rlw_remote)

@@ -10,10 +10,8 @@ add_dependencies(rlw_tool_tests rlw)
 # `rlw serve` runs as a separate process in the tests (serve_command_test.cpp).
 # The suites of the adapter "remote" are registered in this binary too (rlw_cli links them); run on
 # their own they have no server and skip: they run here through `rlw conformance --robot tcp://...`.
-add_test(NAME rlw_tool_tests COMMAND rlw_tool_tests --gtest_brief=1 --gtest_filter=-remote/*:HostileProcess.*)
-set_tests_properties(rlw_tool_tests PROPERTIES TIMEOUT 900)
+rlw_add_gtest(NAME rlw_tool_tests TARGET rlw_tool_tests SHARDS 2 COST 100 TIMEOUT 900 FILTER -remote/*:HostileProcess.*)
 # The tests that measure a child's peak memory run in a process of their own: on Linux a child's
 # ru_maxrss includes what it had resident before its exec, a copy of its parent's — small here,
 # hundreds of MB in a test process that has served a conformance run under the sanitizers.
-add_test(NAME rlw_tool_process_tests COMMAND rlw_tool_tests --gtest_brief=1 --gtest_filter=HostileProcess.*)
-set_tests_properties(rlw_tool_process_tests PROPERTIES TIMEOUT 600)
+rlw_add_gtest(NAME rlw_tool_process_tests TARGET rlw_tool_tests COST 25 FILTER HostileProcess.*)

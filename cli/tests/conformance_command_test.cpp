@@ -21,7 +21,7 @@ TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
   const auto json = parseJson(o.out);
   const auto& f = json.fields();
   EXPECT_EQ(f.at("verdict").string_value(), "pass");
-  EXPECT_EQ(f.at("suite_version").string_value(), "0.4.0");
+  EXPECT_EQ(f.at("suite_version").string_value(), "0.5.0");
   EXPECT_FALSE(f.at("sdk_version").string_value().empty());
   EXPECT_FALSE(f.at("git_revision").string_value().empty());
   const auto& adapters = f.at("adapters").list_value().values();
@@ -46,7 +46,7 @@ TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
   EXPECT_NE(o.err.find("PASS emulator/RobotMotion.PassesThroughEveryLocation/rx90"), std::string::npos)
       << o.err;
   EXPECT_NE(o.err.find("max_location_miss_um"), std::string::npos);
-  EXPECT_NE(o.err.find("26 checks: 26 passed, 0 failed, 0 skipped: PASS"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("26 checks: 26 passed, 0 failed, 0 not verified: PASS"), std::string::npos) << o.err;
   const std::string xml = readFile(junit);
   EXPECT_NE(xml.find("tests=\"26\" failures=\"0\""), std::string::npos) << xml.substr(0, 300);
   EXPECT_NE(xml.find("<property name=\"threshold_max_joint_velocity_jump_rad_s\""), std::string::npos);
@@ -62,7 +62,7 @@ TEST(Conformance, TheCertificateGoesToTheJsonFileInstead) {
   const auto json = parseJson(readFile(path));
   EXPECT_EQ(json.fields().at("profiles").list_value().values(0).string_value(), "Robot.Motion");
   EXPECT_EQ(json.fields().at("checks").list_value().values_size(), 26);
-  EXPECT_EQ(json.fields().at("schema").string_value(), "rlw.conformance.certificate/1");
+  EXPECT_EQ(json.fields().at("schema").string_value(), "rlw.conformance.certificate/2");
   const std::string date = json.fields().at("date_utc").string_value();
   EXPECT_EQ(date.size(), 20U) << date;  // 2026-12-16T09:10:42Z
   EXPECT_EQ(date.back(), 'Z') << date;
@@ -149,8 +149,8 @@ TEST(Conformance, TheEmulatedCellPassesEveryCheckOfCellSync) {
   EXPECT_EQ(sensor.at("name").string_value(), "emulator");
   EXPECT_FALSE(sensor.at("version").string_value().empty());
   const auto& checks = f.at("checks").list_value().values();
-  ASSERT_EQ(checks.size(), 5);
-  EXPECT_EQ(number(f.at("passed")), 5.0);
+  ASSERT_EQ(checks.size(), 7);
+  EXPECT_EQ(number(f.at("passed")), 7.0);
   bool found_delay = false;
   for (const auto& c : checks) {
     const auto& check = c.struct_value().fields();
@@ -169,7 +169,7 @@ TEST(Conformance, TheEmulatedCellPassesEveryCheckOfCellSync) {
   EXPECT_NE(o.err.find("PASS emulator/CellSync.FindsTheDelay/rx90_with_emulator"), std::string::npos)
       << o.err;
   EXPECT_NE(o.err.find("residual_max_um"), std::string::npos);
-  EXPECT_NE(o.err.find("5 checks: 5 passed, 0 failed, 0 skipped: PASS"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("7 checks: 7 passed, 0 failed, 0 not verified: PASS"), std::string::npos) << o.err;
 }
 
 TEST(Conformance, ListsTheRobotsSensorsProfilesAndChecks) {
@@ -185,7 +185,7 @@ TEST(Conformance, ListsTheRobotsSensorsProfilesAndChecks) {
   const auto& cell = json.fields().at("profiles").list_value().values(1).struct_value().fields();
   EXPECT_EQ(cell.at("name").string_value(), "Cell.Sync");
   EXPECT_TRUE(cell.at("needs_sensor").bool_value());
-  EXPECT_EQ(cell.at("checks").list_value().values_size(), 5);
+  EXPECT_EQ(cell.at("checks").list_value().values_size(), 7);
 }
 
 TEST(Conformance, UnknownNamesAreUsageErrorsListingWhatIsAllowed) {

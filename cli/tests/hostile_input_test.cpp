@@ -385,7 +385,7 @@ TEST(HostileSimMotion, OutputsAreCheckedBeforeTheRunAndWrittenWhole) {
   ::rmdir(dir.c_str());
 }
 
-// ---------------------------------------------------------------- sim teach, sim track
+// ---------------------------------------------------------------- sim teach, sim track, sim weld
 
 TEST(HostileSimTeachTrack, NamesAndSeedsAreCheckedBeforeTheWork) {
   // Every name is checked by the option layer, against the names the SDK parses: exit 2, nothing run.
@@ -416,6 +416,14 @@ TEST(HostileSimTeachTrack, NamesAndSeedsAreCheckedBeforeTheWork) {
        "track: invalid_argument: --seed: '1.5' is not an integer"},
       {{"track", "--seam", "line", "--mode", "realtime-track", "--seam", "corner"},
        "track: invalid_argument: option '--seam' given twice"},
+      {{"weld", "--seam", "sine"},
+       "weld: not_found: --seam: unknown seam 'sine' for tracking; allowed: line, corner, curved-sine"},
+      {{"weld", "--tools", "measured"}, "weld: not_found: --tools: unknown tools 'measured'; allowed: calibrated, nominal"},
+      {{"weld", "--robot-errors", ""}, "weld: invalid_argument: option '--robot-errors' has an empty value"},
+      {{"weld", "--mode", "offline"},
+       "weld: not_found: --mode: unknown tracking mode 'offline'; modes are: realtime-teach, realtime-track"},
+      {{"weld", "--seed", "x"}, "weld: invalid_argument: --seed: 'x' is not an integer"},
+      {{"weld", "--csv", "w.csv"}, "weld: invalid_argument: unknown option '--csv'"},
   };
   for (const auto& [options, message] : cases) {
     expectUsage(runRlw(with({"sim"}, options)), "rlw sim " + message, testing::PrintToString(options));

@@ -222,7 +222,7 @@ TEST(Tool, AGroupListsItsSubcommands) {
   EXPECT_NE(help.out.find("  fk           flange pose"), std::string::npos) << help.out;
   EXPECT_NE(help.out.find("  ik           joint solutions"), std::string::npos);
   EXPECT_EQ(runRlw({"sim"}).err,
-            "rlw sim: invalid_argument: give a subcommand: motion, sync, sync-sweep, calibrate, teach, track (`rlw sim "
+            "rlw sim: invalid_argument: give a subcommand: motion, sync, sync-sweep, calibrate, teach, track, weld (`rlw sim "
             "--help` describes them)\n");
   EXPECT_EQ(runRlw({"kin", "fx"}).err, "rlw kin: invalid_argument: unknown subcommand 'fx'; kin has fk, ik\n");
   const Outcome none = runRlw({});

@@ -148,7 +148,7 @@ TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProces
   ASSERT_EQ(remote.code, 0) << remote.err;
   const google::protobuf::Struct remote_certificate = parseJson(remote.out);
   EXPECT_EQ(remote_certificate.fields().at("verdict").string_value(), "pass");
-  EXPECT_EQ(number(remote_certificate.fields().at("skipped")), 0.0);
+  EXPECT_EQ(number(remote_certificate.fields().at("not_verified")), 0.0);
   const auto& adapter = remote_certificate.fields().at("adapters").list_value().values(0).struct_value().fields();
   EXPECT_EQ(adapter.at("name").string_value(), "remote");
   EXPECT_EQ(adapter.at("reported_name").string_value(), "emulator");

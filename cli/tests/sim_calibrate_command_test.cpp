@@ -125,6 +125,9 @@ TEST(SimCalibrate, RobotErrorsMoveTheSensorToolButNotTheCombinedResult) {
   EXPECT_GT(field(laser, "position_error_mm"), 0.2);
   EXPECT_LT(field(combined, "position_error_mm"), 0.5 * field(laser, "position_error_mm"));
   EXPECT_LT(field(combined, "position_error_mm"), 0.2);
+  // In the sensor-ward laser frame (thesis 3.4) the robot's turn of the laser tool's x axis is gone.
+  EXPECT_LT(field(combined, "sensorward_position_error_mm"), 0.05);
+  EXPECT_LT(field(combined, "sensorward_position_error_mm"), 0.5 * field(combined, "position_error_mm"));
 }
 
 TEST(SimCalibrate, TheObjectsPlaceMovesTheResultOfARobotWithErrors) {

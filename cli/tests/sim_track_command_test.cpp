@@ -1,4 +1,4 @@
-// sim_track_command_test.cpp — `rlw sim teach` and `rlw sim track`: the scored weld of the emulated
+// sim_track_command_test.cpp — `rlw sim teach`, `rlw sim track` and `rlw sim weld`: the scored weld of the emulated
 // experiments (docs/tracking.md), the CSV's header and rows, the SVG, progress on standard error, and
 // usage errors for unknown names.
 #include "run_rlw.hpp"
@@ -63,6 +63,35 @@ TEST(SimTeach, TeachesAndReteachesTheCornerWithinTheSensorsNoise) {
   EXPECT_EQ(runRlw({"sim", "teach", "--seam", "line", "--algorithm", "polyfit"}).code, 2);
   EXPECT_EQ(runRlw({"sim", "teach", "--seam", "sine", "--algorithm", "spline"}).code, 2);
   EXPECT_EQ(runRlw({"sim", "teach", "--seam", "sine", "--algorithm", "polyfit", "--tool-error", "laser"}).code, 2);
+}
+
+TEST(SimWeld, CalibratesOnTheRobotWithErrorsThenWeldsTheCurvedSine) {
+  // The README's main job: the tools mounted 1.5 mm and 0.5° off, found on the robot with encoder
+  // offsets, then the seam tracked and welded with them (docs/tracking.md, "The emulated weld").
+  const Outcome o = runRlw({"sim", "weld"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto json = parseJson(o.out);
+  EXPECT_EQ(json.fields().at("tools").string_value(), "calibrated");
+  const auto& calibration = json.fields().at("calibration").struct_value();
+  EXPECT_LT(statistic(calibration, "T_L_S", "sensorward_position_error_mm"), 0.05);
+  EXPECT_LT(statistic(json, "laser_tool", "position_error_mm"), 0.6);  // the robot's error, carried
+  const auto& weld = json.fields().at("weld").struct_value();
+  EXPECT_TRUE(weld.fields().at("completed").bool_value());
+  EXPECT_EQ(weld.fields().at("robot_errors").string_value(), "encoder-offsets");
+  EXPECT_EQ(weld.fields().at("seam").string_value(), "curved-sine");
+  EXPECT_LT(statistic(weld, "lateral_error_mm", "max"), 0.6);
+  EXPECT_LT(statistic(weld, "focal_error_mm", "max"), 0.25);
+  EXPECT_GT(field(weld, "length_welded_mm"), 200.0);
+  EXPECT_NE(o.err.find("rlw sim weld: calibrating the laser tool"), std::string::npos);  // progress
+  EXPECT_NE(o.err.find("rlw sim weld: sensor at"), std::string::npos);
+  // With the nominal tools the focus is 2 mm off and the seam soon lies too far from the nominal:
+  // the robot stops at the end of its buffer and the weld is reported with its error, exit 1.
+  const Outcome nominal = runRlw({"sim", "weld", "--tools", "nominal"});
+  EXPECT_EQ(nominal.code, 1) << nominal.err;
+  const auto& uncalibrated = parseJson(nominal.out).fields().at("weld").struct_value();
+  EXPECT_FALSE(uncalibrated.fields().at("completed").bool_value());
+  EXPECT_GT(statistic(uncalibrated, "focal_error_mm", "rms"), 1.5);
+  EXPECT_LT(field(uncalibrated, "length_welded_mm"), 100.0);
 }
 
 }  // namespace

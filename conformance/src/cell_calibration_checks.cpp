@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "rlw/calibration/sensorward_laser_frame.hpp"
 #include "rlw/conformance/figure_recorder.hpp"
 #include "rlw/core/units.hpp"
 #include "rlw/geometry/quaternion.hpp"
@@ -305,13 +306,28 @@ CheckOutcome checkCalibrationAccuracy(const NamedCalibrationCell& cell, Calibrat
                                      run->result.error ? run->result.error->describe() : std::string("no error")));
   }
   const std::string where = fmt::format("{} without robot errors", transformName(procedure));
-  o.add({"position_error_mm", run->result.estimate.distanceTo(*run->truth), t.error_mm, where});
-  o.add({"rotation_error_deg", radToDeg(run->result.estimate.angleTo(*run->truth)),
-         t.error_deg >= 0.0 ? std::optional<double>(t.error_deg) : std::nullopt, where});
-  if (procedure != CalibrationProcedure::kCombined) return o;
+  if (procedure != CalibrationProcedure::kCombined) {
+    o.add({"position_error_mm", run->result.estimate.distanceTo(*run->truth), t.error_mm, where});
+    o.add({"rotation_error_deg", radToDeg(run->result.estimate.angleTo(*run->truth)),
+           t.error_deg >= 0.0 ? std::optional<double>(t.error_deg) : std::nullopt, where});
+    return o;
+  }
+  // T_L_S is compared in the sensor-ward laser frame (thesis 3.4: x_L toward the sensor), which the
+  // head defines; in the laser tool's own frame its x axis is the flange's, and a robot error that
+  // turns the wrist turns it (docs/calibration.md). That figure is kept for information.
+  const auto addCombined = [&](const CalibrationOutcome& c, const std::string& suffix, const std::string& about) {
+    const Pose estimate = inSensorwardLaserFrame(c.result.estimate);
+    const Pose truth = inSensorwardLaserFrame(*c.truth);
+    o.add({"position_error" + suffix + "_mm", estimate.distanceTo(truth), t.error_mm, about + ", in the sensor-ward laser frame"});
+    o.add({"rotation_error" + suffix + "_deg", radToDeg(estimate.angleTo(truth)), std::nullopt,
+           about + ", in the sensor-ward laser frame"});
+    o.add({"laser_tool_frame_position_error" + suffix + "_mm", c.result.estimate.distanceTo(*c.truth), std::nullopt,
+           about + ", in the frame of the laser tool it started from"});
+  };
+  addCombined(*run, "", where);
   // The combined transform with robot errors: its own measurement, given the laser tool as found
   // without them (the thesis' claim: no robot motion enters it), then end to end, the laser tool
-  // found on the same robot (its camera rotation φ carries the robot's orientation error).
+  // found on the same robot.
   CalibrationConditions with;
   with.robot_errors = RobotErrors::kPresent;
   CheckOutcome with_errors;
@@ -327,15 +343,16 @@ CheckOutcome checkCalibrationAccuracy(const NamedCalibrationCell& cell, Calibrat
     o.problems.push_back(fmt::format("with robot errors the calibration did not converge: {}",
                                      robot->result.error ? robot->result.error->describe() : std::string("no error")));
   }
-  const std::string with_where = "T_L_S with robot errors, the laser tool found without them";
-  o.add({"position_error_with_robot_errors_mm", robot->result.estimate.distanceTo(*robot->truth), t.error_mm, with_where});
-  o.add({"rotation_error_with_robot_errors_deg", radToDeg(robot->result.estimate.angleTo(*robot->truth)), std::nullopt,
-         with_where});
+  addCombined(*robot, "_with_robot_errors", "T_L_S with robot errors, the laser tool found without them");
   const std::optional<CalibrationOutcome> end_to_end = calibrate(cell, procedure, with, with_errors);
-  if (end_to_end && end_to_end->truth && end_to_end->result.converged) {
-    o.add({"end_to_end_position_error_with_robot_errors_mm", end_to_end->result.estimate.distanceTo(*end_to_end->truth),
-           std::nullopt, "T_L_S and the laser tool it started from, both with robot errors"});
+  if (!end_to_end || !end_to_end->truth) return o;
+  if (!end_to_end->result.converged) {
+    o.problems.push_back(fmt::format("end to end with robot errors the calibration did not converge: {}",
+                                     end_to_end->result.error ? end_to_end->result.error->describe()
+                                                              : std::string("no error")));
+    return o;
   }
+  addCombined(*end_to_end, "_end_to_end", "T_L_S and the laser tool it started from, both with robot errors");
   return o;
 }
 

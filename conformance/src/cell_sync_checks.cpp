@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -21,7 +22,7 @@ std::optional<CellUnderTest> makeCell(const CellFactory& make, const CellConditi
   Result<CellUnderTest> cell = make(conditions);
   if (cell.ok()) return std::move(*cell);
   if (cell.error().kind() == ErrorKind::kUnsupported) {
-    outcome.skipped = fmt::format("the cell cannot make {}: {}", what, cell.error().message());
+    outcome.skipped = fmt::format("not verified: the cell cannot make {}: {}", what, cell.error().message());
   } else {
     outcome.problems.push_back(
         fmt::format("the cell factory failed for {}: {}", what, cell.error().describe()));
@@ -29,15 +30,20 @@ std::optional<CellUnderTest> makeCell(const CellFactory& make, const CellConditi
   return std::nullopt;
 }
 
-std::optional<SyncRun> runOrReport(const CellUnderTest& cell, SensorMode mode, CheckOutcome& outcome) {
-  Result<SyncRun> run = runSync(cell, syncSettings(mode));
+std::optional<SyncRun> runOrReport(const CellUnderTest& cell, const SineExperimentSettings& settings,
+                                   CheckOutcome& outcome) {
+  Result<SyncRun> run = runSync(cell, settings);
   if (run.ok()) return std::move(*run);
-  if (mode == SensorMode::kFreeRunning && run.error().kind() == ErrorKind::kUnsupported) {
-    outcome.skipped = fmt::format("the sensor does not run free: {}", run.error().message());
+  if (settings.sensor_mode == SensorMode::kFreeRunning && run.error().kind() == ErrorKind::kUnsupported) {
+    outcome.skipped = fmt::format("not verified: the sensor does not run free: {}", run.error().message());
   } else {
     outcome.problems.push_back(run.error().describe());
   }
   return std::nullopt;
+}
+
+std::optional<SyncRun> runOrReport(const CellUnderTest& cell, SensorMode mode, CheckOutcome& outcome) {
+  return runOrReport(cell, syncSettings(mode), outcome);
 }
 
 void addDelay(CheckOutcome& o, const SyncRun& run, std::optional<Nanoseconds> true_delay_ns) {
@@ -64,7 +70,8 @@ CheckOutcome checkFindsTheDelay(const CellFactory& make) {
   addDelay(o, *run, cell->truth.delay_ns);
   if (!cell->truth.delay_ns) {
     o.skipped =
-        "the cell does not know its true delay (an emulator or a reference measurement does): the "
+        "not verified: the cell does not know its true delay (an emulator or a reference measurement "
+        "does): the "
         "estimated delay is reported, not checked";
   }
   return o;
@@ -121,6 +128,11 @@ CheckOutcome checkLostResultsNotMispaired(const CellFactory& make) {
     o.add(pairing.mispaired);
     o.add(pairing.time_error);
     o.add(pairing.feature_error);
+  } else {
+    o.skipped =
+        "not verified: the cell does not know which acquisition each result came from (an emulator "
+        "does), so no pairing can be checked; the accounting is reported (ResultsAccountedFor checks it "
+        "on any cell)";
   }
   if (run->record.triggers.size() <= run->record.results.size()) {
     o.problems.push_back(
@@ -129,6 +141,54 @@ CheckOutcome checkLostResultsNotMispaired(const CellFactory& make) {
   }
   addDelay(o, *run, truth.delay_ns);
   addResidual(o, *run);
+  return o;
+}
+
+CheckOutcome checkDelayRepeatable(const CellFactory& make) {
+  CheckOutcome o;
+  double low_ms = 0.0;
+  double high_ms = 0.0;
+  std::string low_where;
+  std::string high_where;
+  for (std::size_t i = 0; i < kRepeatFrequenciesHz.size(); ++i) {
+    const std::optional<CellUnderTest> cell = makeCell(make, {}, "its own timing", o);
+    if (!cell) return o;
+    SineExperimentSettings settings = syncSettings(SensorMode::kTriggered);
+    settings.move.frequency_hz = kRepeatFrequenciesHz[i];
+    const std::optional<SyncRun> run = runOrReport(*cell, settings, o);
+    if (!run) return o;
+    Figure delay = estimatedDelay(*run);
+    delay.name = fmt::format("estimated_delay_run{}_ms", i + 1);
+    const double ms = delay.value;
+    o.add(std::move(delay));
+    if (i == 0 || ms < low_ms) {
+      low_ms = ms;
+      low_where = run->name;
+    }
+    if (i == 0 || ms > high_ms) {
+      high_ms = ms;
+      high_where = run->name;
+    }
+  }
+  o.add({"delay_spread_ms", high_ms - low_ms, kDelaySpreadMs,
+         fmt::format("{:.4f} ms at {} against {:.4f} ms at {}", high_ms, high_where, low_ms, low_where)});
+  return o;
+}
+
+CheckOutcome checkResultsAccountedFor(const CellFactory& make) {
+  CheckOutcome o;
+  const std::optional<CellUnderTest> cell = makeCell(make, {}, "its own timing", o);
+  if (!cell) return o;
+  const std::optional<SyncRun> run = runOrReport(*cell, SensorMode::kTriggered, o);
+  if (!run) return o;
+  o.add(unaccountedResults(*run));
+  o.add(resultsLost(*run));
+  o.add({"results", static_cast<double>(run->record.results.size()), std::nullopt, run->name});
+  o.add({"triggers", static_cast<double>(run->record.triggers.size()), std::nullopt, run->name});
+  if (run->record.results.size() > run->record.triggers.size()) {
+    o.problems.push_back(fmt::format("{} triggers brought {} results: more results than triggers",
+                                     run->record.triggers.size(), run->record.results.size()));
+  }
   return o;
 }
 

@@ -39,6 +39,10 @@ TEST_P(CellSync, FindsAnotherDelay) { reportOutcome(checkFindsAnotherDelay(facto
 
 TEST_P(CellSync, LostResultsNotMispaired) { reportOutcome(checkLostResultsNotMispaired(factory())); }
 
+TEST_P(CellSync, DelayRepeatable) { reportOutcome(checkDelayRepeatable(factory())); }
+
+TEST_P(CellSync, ResultsAccountedFor) { reportOutcome(checkResultsAccountedFor(factory())); }
+
 TEST_P(CellSync, FreeRunningIsWorse) { reportOutcome(checkFreeRunningIsWorse(factory())); }
 
 }  // namespace rlw::conformance

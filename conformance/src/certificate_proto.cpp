@@ -6,7 +6,7 @@ namespace {
 
 Verdict verdictFromString(const std::string& text) {
   if (text == toString(Verdict::kPass)) return Verdict::kPass;
-  if (text == toString(Verdict::kSkip)) return Verdict::kSkip;
+  if (text == toString(Verdict::kNotVerified)) return Verdict::kNotVerified;
   return Verdict::kFail;
 }
 
@@ -56,7 +56,7 @@ proto::Certificate toProto(const ConformanceReport& report) {
   c.set_verdict(report.passed() ? "pass" : "fail");
   c.set_passed(static_cast<std::uint32_t>(report.count(Verdict::kPass)));
   c.set_failed(static_cast<std::uint32_t>(report.count(Verdict::kFail)));
-  c.set_skipped(static_cast<std::uint32_t>(report.count(Verdict::kSkip)));
+  c.set_not_verified(static_cast<std::uint32_t>(report.count(Verdict::kNotVerified)));
   return c;
 }
 

@@ -36,7 +36,7 @@ void CheckCollector::OnTestEnd(const testing::TestInfo& test) {
     if (p.suite == fixture) check.profile = p.name;
   }
   const testing::TestResult& result = *test.result();
-  check.verdict = result.Failed() ? Verdict::kFail : result.Skipped() ? Verdict::kSkip : Verdict::kPass;
+  check.verdict = result.Failed() ? Verdict::kFail : result.Skipped() ? Verdict::kNotVerified : Verdict::kPass;
   for (int i = 0; i < result.total_part_count(); ++i) {
     const testing::TestPartResult& part = result.GetTestPartResult(i);
     if (!part.failed() && !part.skipped()) continue;

@@ -11,8 +11,8 @@ std::string_view toString(Verdict verdict) noexcept {
       return "pass";
     case Verdict::kFail:
       return "fail";
-    case Verdict::kSkip:
-      return "skip";
+    case Verdict::kNotVerified:
+      return "not verified";
   }
   return "fail";
 }

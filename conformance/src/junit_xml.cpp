@@ -56,14 +56,14 @@ std::string junitXml(const ConformanceReport& report) {
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += fmt::format(
       "<testsuites name=\"rlw conformance\" tests=\"{}\" failures=\"{}\" skipped=\"{}\" errors=\"0\">\n",
-      report.checks.size(), report.count(Verdict::kFail), report.count(Verdict::kSkip));
+      report.checks.size(), report.count(Verdict::kFail), report.count(Verdict::kNotVerified));
   for (const std::string& suite : order) {
     const std::vector<const CheckReport*>& checks = suites[suite];
     std::size_t failures = 0;
     std::size_t skipped = 0;
     for (const CheckReport* c : checks) {
       failures += c->verdict == Verdict::kFail ? 1 : 0;
-      skipped += c->verdict == Verdict::kSkip ? 1 : 0;
+      skipped += c->verdict == Verdict::kNotVerified ? 1 : 0;
     }
     out += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" skipped=\"{}\" errors=\"0\">\n",
                        escape(suite), checks.size(), failures, skipped);
@@ -83,8 +83,10 @@ std::string junitXml(const ConformanceReport& report) {
       if (c->verdict == Verdict::kFail) {
         const std::string first = c->messages.empty() ? std::string("failed") : c->messages.front();
         out += fmt::format("      <failure message=\"{}\">{}</failure>\n", escape(first), escape(messages));
-      } else if (c->verdict == Verdict::kSkip) {
-        out += fmt::format("      <skipped message=\"{}\"/>\n", escape(messages));
+      } else if (c->verdict == Verdict::kNotVerified) {
+        // JUnit has no "not verified": CI tools show <skipped>, whose message says which it is.
+        const std::string why = messages.starts_with("not verified") ? messages : "not verified: " + messages;
+        out += fmt::format("      <skipped message=\"{}\"/>\n", escape(why));
       }
       out += "    </testcase>\n";
     }

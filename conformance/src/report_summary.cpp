@@ -12,8 +12,8 @@ std::string_view label(Verdict verdict) noexcept {
       return "PASS";
     case Verdict::kFail:
       return "FAIL";
-    case Verdict::kSkip:
-      return "SKIP";
+    case Verdict::kNotVerified:
+      return "NOT VERIFIED";
   }
   return "FAIL";
 }
@@ -39,8 +39,8 @@ std::string reportSummary(const ConformanceReport& report) {
     }
     for (const std::string& m : c.messages) out += fmt::format("       {}\n", m);
   }
-  out += fmt::format("{} checks: {} passed, {} failed, {} skipped: {}\n", report.checks.size(),
-                     report.count(Verdict::kPass), report.count(Verdict::kFail), report.count(Verdict::kSkip),
+  out += fmt::format("{} checks: {} passed, {} failed, {} not verified: {}\n", report.checks.size(),
+                     report.count(Verdict::kPass), report.count(Verdict::kFail), report.count(Verdict::kNotVerified),
                      report.passed() ? "PASS" : "FAIL");
   return out;
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <sys/types.h>
@@ -86,6 +87,12 @@ bool writeAll(int fd, const std::string& bytes) {
 // The child: googletest with the filter, the default printer and XML writer removed (the report is
 // the output), the collected report written to `fd`. Never returns.
 [[noreturn]] void runChild(int fd, const std::string& filter, const std::vector<std::string>& profile_names) {
+  // A certificate is never a part of the suite: googletest's sharding (the environment of a sharded
+  // CI job, or of a test that runs the runner) would run only this process's share of the checks.
+  // The child is our own process: its environment is ours to change.
+  unsetenv("GTEST_TOTAL_SHARDS");
+  unsetenv("GTEST_SHARD_INDEX");
+  unsetenv("GTEST_SHARD_STATUS_FILE");
   GTEST_FLAG_SET(filter, filter);
   GTEST_FLAG_SET(also_run_disabled_tests, false);
   GTEST_FLAG_SET(repeat, 1);

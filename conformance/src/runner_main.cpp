@@ -26,7 +26,7 @@ constexpr std::string_view kUsage =
     "usage: {0} [--profile NAME[,NAME...]] [--json FILE] [--junit FILE] | --list | --help\n"
     "Runs the conformance profiles (default: every robot profile) against the adapters registered in\n"
     "this program; the certificate goes to standard output or --json FILE, the summary to standard\n"
-    "error, JUnit XML to --junit FILE. Exit 0 when every check passed or was skipped, 1 when one\n"
+    "error, JUnit XML to --junit FILE. Exit 0 when every check passed or was not verified, 1 when one\n"
     "failed or a file could not be written, 2 for a wrong command line.\n";
 
 void printError(std::string_view program, std::string_view message) {

@@ -5,5 +5,4 @@ file(GLOB RLW_CONFORMANCE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 add_executable(rlw_conformance_tests ${RLW_CONFORMANCE_TEST_SOURCES})
 target_link_libraries(rlw_conformance_tests PRIVATE rlw::conformance rlw::conformance_adapters rlw::emulator
                       protobuf::libprotobuf GTest::gtest_main rlw_test_options)
-add_test(NAME rlw_conformance_tests COMMAND rlw_conformance_tests --gtest_brief=1)
-set_tests_properties(rlw_conformance_tests PROPERTIES TIMEOUT 600)
+rlw_add_gtest(NAME rlw_conformance_tests TARGET rlw_conformance_tests COST 40)

@@ -6,8 +6,10 @@
 // runs the profile for a robot with a sensor, and refuses what it cannot run.
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -135,6 +137,7 @@ enum class SensorFault {
   kSwapsLabels,       ///< the results of triggers 20k + 7 and 20k + 8 carry each other's index
   kNoFreeRunning,     ///< start(kFreeRunning) is kUnsupported
   kRefusesStart,      ///< start() is always kRefused
+  kRepeatsResults,    ///< every tenth result is delivered twice
 };
 
 class BrokenSensor final : public ISensor {
@@ -166,6 +169,13 @@ class BrokenSensor final : public ISensor {
         if (index % 20 == 8) out[i].trigger_index = index - 1;
       }
     }
+    if (n.ok() && fault_ == SensorFault::kRepeatsResults) {
+      std::size_t count = *n;
+      for (std::size_t i = 0; i < *n && count < out.size(); ++i) {
+        if (out[i].trigger_index % 10 == 3) out[count++] = out[i];
+      }
+      return count;
+    }
     return n;
   }
 
@@ -179,12 +189,16 @@ struct CellOptions {
   SensorFault fault = SensorFault::kNone;
   bool with_truth = true;
   bool makes_delays = true;
+  /// Each cell the factory makes has this much more delay than the one before (ms): a delay that
+  /// is no constant of the cell.
+  double delay_drift_ms = 0.0;
 };
 
 // The emulated RX90 cell over its line seam, as the registration file makes it, with the sensor
 // behind a BrokenSensor.
 CellFactory brokenCell(CellOptions options) {
-  return [options](const CellConditions& conditions) -> Result<CellUnderTest> {
+  auto cells_made = std::make_shared<int>(0);
+  return [options, cells_made](const CellConditions& conditions) -> Result<CellUnderTest> {
     if (conditions.delay_ms && !options.makes_delays) {
       return Error(ErrorKind::kUnsupported, "this cell's delay is what its sensor has");
     }
@@ -197,6 +211,7 @@ CellFactory brokenCell(CellOptions options) {
     if (conditions.delay_ms) {
       config.sensor.timing.fixed_latency_ms += *conditions.delay_ms - config.sensor.timing.meanDelayMs();
     }
+    config.sensor.timing.fixed_latency_ms += options.delay_drift_ms * (*cells_made)++;
     Result<std::unique_ptr<EmulatedCell>> made = EmulatedCell::create(config);
     if (!made.ok()) return made.error();
     auto owner = std::make_shared<Owner>();
@@ -274,9 +289,12 @@ TEST(BrokenCell, WithoutTheTruthTheDelayIsReportedAndTheCheckSkipped) {
   ASSERT_NE(estimated, nullptr);
   EXPECT_NEAR(estimated->value, 4.9, 0.1);
   EXPECT_EQ(delay.find("delay_error_ms"), nullptr);
-  // The loss check still counts and synchronises; it cannot look at the images.
+  // The loss check still counts and synchronises; it cannot look at the images, so it is not
+  // verified (never passed silently).
   const CheckOutcome loss = checkLostResultsNotMispaired(brokenCell(options));
-  EXPECT_TRUE(loss.passed()) << testing::PrintToString(loss.problems);
+  EXPECT_TRUE(loss.problems.empty()) << testing::PrintToString(loss.problems);
+  ASSERT_TRUE(loss.skipped.has_value());
+  EXPECT_EQ(loss.skipped->rfind("not verified: ", 0), 0U) << *loss.skipped;
   EXPECT_EQ(loss.find("mispaired_results"), nullptr);
   EXPECT_NE(loss.find("unaccounted_results"), nullptr);
   EXPECT_GT(loss.find("results_lost")->value, 0.0);
@@ -286,13 +304,48 @@ TEST(BrokenCell, WithoutTheTruthTheDelayIsReportedAndTheCheckSkipped) {
   EXPECT_FALSE(other.skipped.has_value());
 }
 
+TEST(BrokenCell, WithoutTheTruthTheRepeatabilityAndTheAccountingAreStillChecked) {
+  CellOptions options;
+  options.with_truth = false;
+  const CheckOutcome repeat = checkDelayRepeatable(brokenCell(options));
+  EXPECT_TRUE(repeat.passed()) << testing::PrintToString(repeat.problems);
+  EXPECT_FALSE(repeat.skipped.has_value());
+  for (const char* name : {"estimated_delay_run1_ms", "estimated_delay_run2_ms", "estimated_delay_run3_ms"}) {
+    ASSERT_NE(repeat.find(name), nullptr) << name;
+    EXPECT_NEAR(repeat.find(name)->value, 4.9, 0.1) << name;
+  }
+  const Figure* spread = expectFigure(repeat, "delay_spread_ms");
+  ASSERT_NE(spread, nullptr);
+  EXPECT_LT(spread->value, 0.5 * kDelaySpreadMs);
+  const CheckOutcome accounted = checkResultsAccountedFor(brokenCell(options));
+  EXPECT_TRUE(accounted.passed()) << testing::PrintToString(accounted.problems);
+  EXPECT_FALSE(accounted.skipped.has_value());
+  EXPECT_EQ(accounted.find("unaccounted_results")->value, 0.0);
+}
+
+TEST(BrokenCell, ADelayThatMovesFromRunToRunFailsTheRepeatability) {
+  CellOptions options;
+  options.with_truth = false;
+  options.delay_drift_ms = 0.3;  // 0.6 ms between the first run and the third
+  const CheckOutcome repeat = checkDelayRepeatable(brokenCell(options));
+  EXPECT_FALSE(repeat.passed());
+  const Figure* spread = expectFigure(repeat, "delay_spread_ms");
+  ASSERT_NE(spread, nullptr);
+  EXPECT_NEAR(spread->value, 0.6, 0.1);
+}
+
+TEST(BrokenCell, ResultsRepeatedFailTheAccounting) {
+  const CheckOutcome accounted = checkResultsAccountedFor(brokenCell({SensorFault::kRepeatsResults}));
+  EXPECT_FALSE(accounted.passed());
+}
+
 TEST(BrokenCell, ConditionsTheCellCannotMakeSkipWithTheReason) {
   CellOptions options;
   options.makes_delays = false;
   const CheckOutcome other = checkFindsAnotherDelay(brokenCell(options));
   ASSERT_TRUE(other.skipped.has_value());
   EXPECT_EQ(*other.skipped,
-            "the cell cannot make a delay of 7.3 ms: this cell's delay is what its sensor has");
+            "not verified: the cell cannot make a delay of 7.3 ms: this cell's delay is what its sensor has");
   EXPECT_TRUE(other.figures.empty());
   options.fault = SensorFault::kNoFreeRunning;
   const CheckOutcome free_running = checkFreeRunningIsWorse(brokenCell(options));
@@ -331,13 +384,28 @@ TEST(Runner, RunsTheCellProfileForARobotWithASensor) {
   EXPECT_TRUE(profile->needs_sensor);
   EXPECT_EQ(registeredChecks(*profile),
             (std::vector<std::string>{"FindsTheDelay", "SynchronisedResidual", "FindsAnotherDelay",
-                                      "LostResultsNotMispaired", "FreeRunningIsWorse"}));
+                                      "LostResultsNotMispaired", "DelayRepeatable", "ResultsAccountedFor",
+                                      "FreeRunningIsWorse"}));
   RunOptions options{{"emulator"}, {"Cell.Sync"}};
   options.sensors = {"emulator"};
+  // As in a sharded CI job: the runner still runs every check (a certificate is never a share).
+  const char* const shards = std::getenv("GTEST_TOTAL_SHARDS");
+  const char* const index = std::getenv("GTEST_SHARD_INDEX");
+  const std::string saved_shards = shards ? shards : "";
+  const std::string saved_index = index ? index : "";
+  setenv("GTEST_TOTAL_SHARDS", "3", 1);
+  setenv("GTEST_SHARD_INDEX", "2", 1);
   const Result<ConformanceReport> report = runConformance(options);
+  for (const auto& [name, value] : {std::pair{"GTEST_TOTAL_SHARDS", saved_shards}, std::pair{"GTEST_SHARD_INDEX", saved_index}}) {
+    if (value.empty()) {
+      unsetenv(name);
+    } else {
+      setenv(name, value.c_str(), 1);
+    }
+  }
   ASSERT_TRUE(report.ok()) << report.error().describe();
   EXPECT_TRUE(report->passed());
-  ASSERT_EQ(report->checks.size(), 5U);
+  ASSERT_EQ(report->checks.size(), 7U);
   for (const CheckReport& c : report->checks) {
     EXPECT_EQ(c.verdict, Verdict::kPass) << c.id << ": " << testing::PrintToString(c.messages);
     EXPECT_EQ(c.profile, "Cell.Sync");

@@ -49,7 +49,7 @@ ConformanceReport sampleReport() {
        "EmergencyStopDecelerates",
        "acme",
        "rx90",
-       Verdict::kSkip,
+       Verdict::kNotVerified,
        {},
        {"no hook"},
        ""},
@@ -65,7 +65,7 @@ TEST(CertificateJson, EveryFigureWithItsThresholdAndVerdict) {
   const auto& f = s.fields();
   EXPECT_EQ(f.at("verdict").string_value(), "fail");
   EXPECT_EQ(f.at("failed").number_value(), 1.0);
-  EXPECT_EQ(f.at("skipped").number_value(), 1.0);
+  EXPECT_EQ(f.at("not_verified").number_value(), 1.0);
   EXPECT_EQ(f.at("adapters").list_value().values(0).struct_value().fields().at("version").string_value(),
             "2.1");
   const auto& sensor = f.at("sensors").list_value().values(0).struct_value().fields();
@@ -89,7 +89,7 @@ TEST(CertificateDigest, AWrittenCertificateVerifiesAndAnyEditIsFound) {
   const std::string json = certificateJson(report);
   const Result<VerifiedCertificate> verified = verifyCertificate(json);
   ASSERT_TRUE(verified.ok()) << verified.error().message();
-  EXPECT_EQ(verified->schema, "rlw.conformance.certificate/1");
+  EXPECT_EQ(verified->schema, "rlw.conformance.certificate/2");
   EXPECT_EQ(verified->verdict, "fail");
   EXPECT_EQ(verified->checks, 3U);
   EXPECT_EQ(verified->digest_sha256.size(), 64U);
@@ -128,17 +128,17 @@ TEST(JunitXml, OneTestcasePerCheckWithPropertiesFailuresAndSkips) {
             std::string::npos);
   EXPECT_NE(xml.find("<property name=\"threshold_stop_time_s\" value=\"0.11\"/>"), std::string::npos);
   EXPECT_NE(xml.find("&amp; &lt;more&gt;"), std::string::npos);
-  EXPECT_NE(xml.find("<skipped message=\"no hook\"/>"), std::string::npos);
+  EXPECT_NE(xml.find("<skipped message=\"not verified: no hook\"/>"), std::string::npos);
 }
 
 TEST(ReportSummary, AVerdictPerCheckAndEveryFigureAgainstItsThreshold) {
   const std::string text = reportSummary(sampleReport());
   EXPECT_NE(text.find("PASS acme/RobotMotion.PassesThroughEveryLocation/rx90"), std::string::npos) << text;
   EXPECT_NE(text.find("FAIL acme/RobotMotion.StopDecelerates/rx90"), std::string::npos);
-  EXPECT_NE(text.find("SKIP acme/RobotMotion.EmergencyStopDecelerates/rx90"), std::string::npos);
+  EXPECT_NE(text.find("NOT VERIFIED acme/RobotMotion.EmergencyStopDecelerates/rx90"), std::string::npos);
   EXPECT_NE(text.find("stop_time_s"), std::string::npos);
   EXPECT_NE(text.find("sensor falldorf: falldorf-s5a 1.2\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("3 checks: 1 passed, 1 failed, 1 skipped: FAIL"), std::string::npos);
+  EXPECT_NE(text.find("3 checks: 1 passed, 1 failed, 1 not verified: FAIL"), std::string::npos);
 }
 
 TEST(Runner, KnowsTheRegisteredAdaptersAndChecks) {

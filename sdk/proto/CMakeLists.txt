@@ -17,5 +17,6 @@ protobuf_generate(TARGET rlw_protocol_proto LANGUAGE cpp
                   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
                   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 target_include_directories(rlw_protocol_proto SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>)
-target_link_libraries(rlw_protocol_proto PUBLIC protobuf::libprotobuf PRIVATE $<BUILD_INTERFACE:rlw_generated_options>)
+target_link_libraries(rlw_protocol_proto PUBLIC protobuf::libprotobuf
+  PRIVATE $<BUILD_INTERFACE:rlw_generated_options> $<BUILD_INTERFACE:rlw_fuzz_coverage_options>)
 set_target_properties(rlw_protocol_proto PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD OFF)

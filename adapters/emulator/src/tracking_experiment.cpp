@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "rlw/emulator/emulated_cell.hpp"
-#include "rlw/job/reference_tools.hpp"
 #include "rlw/kinematics/first_order_igm_correction.hpp"
 #include "rlw/tracking/thesis_seam_tracker.hpp"
 
@@ -53,6 +52,8 @@ EmulatedCellConfig TrackingExperiment::cellConfig() const {
   StandardSeamParameters actual;
   actual.T_B_H = actual.T_B_H * T_H_Ha;
   config.seams = {*makeStandardSeam(seam, actual)};
+  config.T_N_L = T_N_L_mounted;
+  config.T_N_S = T_N_S_mounted;
   return config;
 }
 
@@ -61,8 +62,8 @@ TrackingJob TrackingExperiment::job() const {
   job.mode = mode;
   job.nominal = nominal();
   job.frame = Frame{"base", Pose::identity()};
-  job.sensor_tool = Tool{"sensor", referenceSensorTool()};
-  job.laser_tool = Tool{"laser", referenceLaserTool()};
+  job.sensor_tool = Tool{"sensor", T_N_S_believed};
+  job.laser_tool = Tool{"laser", T_N_L_believed};
   job.sensor_motion = tracker.weld_motion;
   job.sensor_motion.linear_velocity_mm_s = sensor_speed_mm_s;
   job.nominal_spacing_mm = std::max(tracker.add_distance_mm, 1.0);

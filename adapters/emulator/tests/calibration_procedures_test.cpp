@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "rlw/calibration/calibration_setup.hpp"
+#include "rlw/calibration/sensorward_laser_frame.hpp"
 #include "rlw/emulator/calibration_experiment.hpp"
 #include "rlw/emulator/emulated_calibration_cell.hpp"
 
@@ -163,6 +164,21 @@ TEST(CombinedCalibration, RobotErrorsDoNotEnterTheMeasurement) {
   const Result<CalibrationRun> laser_with_errors = runReferenceCalibration(CalibrationProcedure::kLaserTool, with_errors);
   ASSERT_TRUE(laser_with_errors.ok());
   EXPECT_GT(laser_with_errors->result.estimate.distanceTo(laser_with_errors->truth), 0.2);
+  // End to end on that robot: the laser tool's x axis (the flange's, turned by the wrist's offset)
+  // moves T_L_S by about 0.12 mm in the laser tool's frame; in the sensor-ward frame that the head
+  // defines (thesis 3.4) the combined result stays within 0.05 mm.
+  const Result<LaserToolOutput> output_with_errors = laserToolOutput(laser_with_errors->result);
+  ASSERT_TRUE(output_with_errors.ok());
+  Result<std::unique_ptr<EmulatedCalibrationCell>> cell = EmulatedCalibrationCell::create(with_errors);
+  ASSERT_TRUE(cell.ok());
+  Result<std::unique_ptr<ICalibration>> combined = makeReferenceCalibration(
+      CalibrationProcedure::kCombined, (*cell)->setup(), HandEyeSolver::kTranslation, *output_with_errors);
+  ASSERT_TRUE(combined.ok());
+  const CalibrationResult r = (*combined)->run((*cell)->devices(), {});
+  ASSERT_TRUE(r.converged) << r.error->describe();
+  const Pose& truth = (*cell)->truth().T_L_S;
+  EXPECT_GT(r.estimate.distanceTo(truth), 0.08);
+  EXPECT_LT(inSensorwardLaserFrame(r.estimate).distanceTo(inSensorwardLaserFrame(truth)), 0.05);
 }
 
 TEST(Calibration, CancelledBetweenMovesItReturnsWithTheRobotAtRest) {

@@ -119,6 +119,24 @@ TEST(Reteaching, ASensorAtTheToolMeasuresTheActualSeamAlongAnOffsetTrajectory) {
   }
 }
 
+TEST(TeachingExperiment, TheCornerRunsJointFourIntoItsLimitAndTheWristIsUnwoundAtRest) {
+  // The corner turns the tool 90° and winds joint 4 by about 115°; on the robot with encoder offsets
+  // the tractrix's path takes it from −150° to −270° before the end. The refused step is taken
+  // again after a turn of the wrist at rest, and the weld is as good as elsewhere.
+  TeachingExperiment e;
+  e.seam = StandardSeam::kCorner;
+  e.algorithm = TeachingAlgorithm::kTractrix;
+  e.robot_errors = ActualModelKind::kEncoderOffsets;
+  const TeachingExperimentResult r = run(e);
+  EXPECT_EQ(r.taught.wrist_unwindings, 1U);
+  EXPECT_GT(r.taught.length_mm, 228.0);
+  EXPECT_LT(r.score.lateral.max_mm, 0.25);
+  EXPECT_GT(r.score.length_welded_mm, 226.0);
+  // Without the robot's errors joint 4 stays within its range: nothing to unwind.
+  e.robot_errors = ActualModelKind::kNominal;
+  EXPECT_EQ(run(e).taught.wrist_unwindings, 0U);
+}
+
 TEST(TeachingExperiment, EncoderOffsetsGiveATenthOfAMillimetre) {
   // Thesis 5.6.3: the encoder-offsets model (0.06° on average): errors of about 0.1 mm, from the
   // different joint positions of teaching and welding 55 mm apart. A nominal arm gives a tenth.

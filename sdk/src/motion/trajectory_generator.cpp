@@ -444,12 +444,24 @@ void TrajectoryGenerator::Impl::computeSegment(std::uint64_t k) noexcept {
         Eigen::Index joint = 0;
         step.maxCoeff(&joint);
         g.blocked = j;
-        g.blocked_error = Error::format(ErrorKind::kSingular,
-                                        "the path between locations {} and {} (λ = {:.3f}) passes a singularity "
-                                        "of the {} configuration: joint {} turns {:.0f} deg within {:.2f} mm of "
-                                        "path",
-                                        k - first_, k + 1 - first_, lambda, toString(configuration_), joint + 1,
-                                        radToDeg(step[joint]), g.delta / g.samples);
+        // Joints 4 and 6 turn more than a full turn: a jump of nearly 2π between neighbouring samples
+        // is the IGM taking the other representative because the near one left the joint's range.
+        const double limit = (*qj)[joint] > q[joint] ? lim.min_rad[joint] : lim.max_rad[joint];
+        if (step[joint] > kPi && std::abs(q[joint] - limit) < kMaxJointStepRad + (2.0 * kPi - step[joint])) {
+          g.blocked_error = Error::format(ErrorKind::kJointLimit,
+                                          "the path between locations {} and {} (λ = {:.3f}) takes joint {} past its "
+                                          "limit of {:.1f} deg (it is at {:.1f} deg); start the path with that joint "
+                                          "a turn nearer the middle of its range",
+                                          k - first_, k + 1 - first_, lambda, joint + 1, radToDeg(limit),
+                                          radToDeg(q[joint]));
+        } else {
+          g.blocked_error = Error::format(ErrorKind::kSingular,
+                                          "the path between locations {} and {} (λ = {:.3f}) passes a singularity "
+                                          "of the {} configuration: joint {} turns {:.0f} deg within {:.2f} mm of "
+                                          "path",
+                                          k - first_, k + 1 - first_, lambda, toString(configuration_), joint + 1,
+                                          radToDeg(step[joint]), g.delta / g.samples);
+        }
       } else {
         q = *qj;
       }

@@ -8,6 +8,7 @@
 #include "rlw/sensor/seam_pose_in_sensor.hpp"
 #include "rlw/teaching/polyfit.hpp"
 #include "rlw/teaching/tractrix.hpp"
+#include "rlw/teaching/wrist_unwinding.hpp"
 
 namespace rlw {
 
@@ -78,8 +79,22 @@ Result<TaughtSeam> teachSeam(IRobot& robot, ISensor& sensor, IClock& clock, cons
       if (!predicted.ok()) return finish(predicted.error());
       next = *predicted;
     }
-    if (const Status s = robot.moveL(next, job.sensor_tool, job.frame, job.step_motion); !s) return finish(s.error());
-    if (const Status s = waitUntilAtRest(robot, clock, job.settle_ns); !s) return finish(s.error());
+    const auto step = [&] {
+      const Status moved = robot.moveL(next, job.sensor_tool, job.frame, job.step_motion);
+      return moved ? waitUntilAtRest(robot, clock, job.settle_ns) : moved;
+    };
+    Status stepped = step();
+    if (!stepped && stepped.error().kind() == ErrorKind::kJointLimit) {
+      // Joint 4 or 6 would pass its limit: the generator stopped the robot before it (or refused
+      // the move). The same pose with the wrist a turn the other way, then the step again.
+      const Result<int> turned = unwindWrist(robot, clock, job.approach, job.settle_ns);
+      if (!turned.ok()) return finish(turned.error());
+      if (*turned > 0) {
+        ++taught.wrist_unwindings;
+        stepped = step();
+      }
+    }
+    if (!stepped) return finish(stepped.error());
   }
   return finish(Error::format(ErrorKind::kRefused, "teaching took {} steps and taught {:.1f} of {:.1f} mm: stopped",
                               job.max_steps, taught.length_mm, job.length_mm));

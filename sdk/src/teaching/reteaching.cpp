@@ -3,6 +3,8 @@
 #include "rlw/teaching/reteaching.hpp"
 
 #include "rlw/sensor/seam_pose_in_sensor.hpp"
+#include "rlw/teaching/measurement_at_rest.hpp"
+#include "rlw/teaching/wrist_unwinding.hpp"
 
 namespace rlw {
 
@@ -14,10 +16,19 @@ Result<std::vector<ReteachPoint>> reteachSeam(IRobot& robot, IClock& clock, cons
   std::vector<ReteachPoint> out;
   out.reserve(job.locations.size());
   for (std::size_t i = 0; i < job.locations.size(); ++i) {
-    const Status moved = i == 0 ? robot.moveJ(job.locations[i], job.tool, job.frame, job.approach)
-                                : robot.moveL(job.locations[i], job.tool, job.frame, job.step_motion);
-    if (!moved) return moved.error();
-    if (const Status s = waitUntilAtRest(robot, clock, job.settle_ns); !s) return s.error();
+    const auto step = [&] {
+      const Status moved = i == 0 ? robot.moveJ(job.locations[i], job.tool, job.frame, job.approach)
+                                  : robot.moveL(job.locations[i], job.tool, job.frame, job.step_motion);
+      return moved ? waitUntilAtRest(robot, clock, job.settle_ns) : moved;
+    };
+    Status stepped = step();
+    if (!stepped && i > 0 && stepped.error().kind() == ErrorKind::kJointLimit) {
+      // As in teaching: the wrist a turn the other way at rest, then the step again.
+      const Result<int> turned = unwindWrist(robot, clock, job.approach, job.settle_ns);
+      if (!turned.ok()) return turned.error();
+      if (*turned > 0) stepped = step();
+    }
+    if (!stepped) return stepped.error();
     ReteachPoint point;
     const Result<Pose> here = robot.here(job.tool, job.frame);
     if (!here.ok()) return here.error();

@@ -12,6 +12,7 @@
 #include "rlw/calibration/least_squares.hpp"
 #include "rlw/calibration/pilot_orientation.hpp"
 #include "rlw/calibration/pilot_position.hpp"
+#include "rlw/calibration/sensorward_laser_frame.hpp"
 #include "rlw/core/random.hpp"
 #include "rlw/core/units.hpp"
 #include "rlw/geometry/rotation.hpp"
@@ -258,6 +259,30 @@ TEST(HandEye, TwoAxesAreEnoughForTheFullSolution) {
   ASSERT_TRUE(full.ok());
   EXPECT_LT(full->X.distanceTo(X), 1e-9);
   EXPECT_LT(full->X.angleTo(X), 1e-12);
+}
+
+TEST(SensorwardLaserFrame, PutsTheSensorOnPlusXAndKeepsWhatTheHeadDefines) {
+  Random rng(7);
+  for (int i = 0; i < 50; ++i) {
+    const Pose T_L_S = test::randomPose(rng, 100.0);
+    const Pose s = inSensorwardLaserFrame(T_L_S);
+    EXPECT_NEAR(s.position().y(), 0.0, 1e-12);
+    EXPECT_GT(s.position().x(), 0.0);
+    EXPECT_NEAR(s.position().x(), T_L_S.position().head<2>().norm(), 1e-12);
+    EXPECT_NEAR(s.position().z(), T_L_S.position().z(), 1e-12);
+    // The laser tool turned with it: the pair composes to the same sensor tool.
+    const Pose T_N_L = test::randomPose(rng, 300.0);
+    EXPECT_LT((sensorwardLaserTool(T_N_L, T_L_S) * s).distanceTo(T_N_L * T_L_S), 1e-9);
+    EXPECT_LT((sensorwardLaserTool(T_N_L, T_L_S) * s).angleTo(T_N_L * T_L_S), 1e-12);
+    // Whatever turn about the beam the laser frame had, the sensor-ward T_L_S is the same: that turn
+    // is what a robot error puts into the laser tool's x axis.
+    const double turn = rng.uniform(-0.5, 0.5);
+    const Pose turned = Pose::rotZ(-turn) * T_L_S;  // T_L2_S with L2 = L · Rz(turn)
+    EXPECT_LT(inSensorwardLaserFrame(turned).distanceTo(s), 1e-9);
+    EXPECT_LT(inSensorwardLaserFrame(turned).angleTo(s), 1e-12);
+  }
+  EXPECT_EQ(sensorwardTurn(Pose::translation(0, 0, 5)), 0.0);
+  EXPECT_NEAR(sensorwardTurn(Pose::translation(0, 2, 0)), kPi / 2, 1e-15);
 }
 
 }  // namespace

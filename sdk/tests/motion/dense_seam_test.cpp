@@ -54,7 +54,7 @@ DenseFigures followDenseSeam(StandardSeam kind, double spacing_mm) {
     const Setpoint sp = c->cycle();
     const Eigen::Vector3d p = sp.T_F_T.position();
     // The nearest piece of the truth polyline, searching forward from the last (the path runs along
-    // the seam).
+    // the seam): 2 mm ahead, five times what a setpoint moves in a 4 ms cycle at 100 mm/s.
     const auto toPiece = [&](std::size_t j) {
       const Eigen::Vector3d a = truth[j].position();
       const Eigen::Vector3d ab = truth[j + 1].position() - a;
@@ -62,7 +62,7 @@ DenseFigures followDenseSeam(StandardSeam kind, double spacing_mm) {
       return (a + t * ab - p).norm();
     };
     double best = toPiece(near);
-    for (std::size_t j = near + 1; j + 1 < truth.size() && j < near + 2000; ++j) {
+    for (std::size_t j = near + 1; j + 1 < truth.size() && j < near + 200; ++j) {
       const double d = toPiece(j);
       if (d < best) {
         best = d;

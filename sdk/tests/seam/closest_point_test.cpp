@@ -1,6 +1,8 @@
 // closest_point_test.cpp — projection of points on the seam spline (rlw/seam/closest_point.hpp).
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -18,11 +20,39 @@ using test::inProductFrame;
 
 SeamModel seamOf(StandardSeam kind) { return *makeStandardSeam(kind, inProductFrame()); }
 
-// The nearest of 20 001 samples per segment and a golden-section refinement: an independent answer.
+// An independent answer: 65 samples per segment, then a golden-section search about the best
+// sample of every segment that comes within 0.05 mm of the best (the sampling is finer than that:
+// at most 0.08 mm between samples, so the distance at a sample is within a few µm of the segment's
+// least), to 1e-10 of the parameter.
 double bruteForceDistance(const SeamModel& seam, const Eigen::Vector3d& p) {
-  double best = std::numeric_limits<double>::infinity();
+  constexpr int kSamples = 64;
+  const auto distance = [&](std::size_t n, double t) { return (seam.position({n, t}) - p).norm(); };
+  std::vector<std::pair<double, double>> best_of(seam.segmentCount());  // (distance, t)
+  double coarse = std::numeric_limits<double>::infinity();
   for (std::size_t n = 0; n < seam.segmentCount(); ++n) {
-    for (int i = 0; i <= 2000; ++i) best = std::min(best, (seam.position({n, i / 2000.0}) - p).norm());
+    best_of[n] = {std::numeric_limits<double>::infinity(), 0.0};
+    for (int i = 0; i <= kSamples; ++i) {
+      const double t = static_cast<double>(i) / kSamples;
+      best_of[n] = std::min(best_of[n], std::make_pair(distance(n, t), t));
+    }
+    coarse = std::min(coarse, best_of[n].first);
+  }
+  double best = coarse;
+  const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (std::size_t n = 0; n < seam.segmentCount(); ++n) {
+    if (best_of[n].first > coarse + 0.05) continue;
+    double a = std::max(0.0, best_of[n].second - 1.0 / kSamples);
+    double b = std::min(1.0, best_of[n].second + 1.0 / kSamples);
+    while (b - a > 1e-10) {
+      const double c = b - phi * (b - a);
+      const double d = a + phi * (b - a);
+      if (distance(n, c) < distance(n, d)) {
+        b = d;
+      } else {
+        a = c;
+      }
+    }
+    best = std::min({best, distance(n, a), distance(n, b)});
   }
   return best;
 }

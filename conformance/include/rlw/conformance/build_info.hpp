@@ -8,7 +8,7 @@
 namespace rlw::conformance {
 
 /// The version of the suites and their thresholds; it changes whenever a check or a threshold does.
-inline constexpr std::string_view kSuiteVersion = "0.4.0";
+inline constexpr std::string_view kSuiteVersion = "0.5.0";
 
 /// The SDK's version, from the CMake project.
 std::string_view sdkVersion() noexcept;

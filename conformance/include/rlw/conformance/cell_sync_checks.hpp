@@ -6,9 +6,12 @@
 // threshold.
 //
 // A cell that cannot make a condition (kUnsupported from the factory, or from the sensor for the
-// free-running mode) skips the check with the reason; a check that needs the truth and has none
-// reports its figures and is skipped.
+// free-running mode) leaves the check not verified with the reason; so does a check that needs the
+// truth and has none, after reporting its figures. DelayRepeatable, SynchronisedResidual,
+// ResultsAccountedFor and FreeRunningIsWorse need no truth: a real cell's certificate has them.
 #pragma once
+
+#include <array>
 
 #include "rlw/conformance/cell_under_test.hpp"
 #include "rlw/conformance/check_outcome.hpp"
@@ -19,6 +22,12 @@ namespace rlw::conformance {
 inline constexpr double kOtherDelayMs = 7.3;
 /// The fraction of results lost in the loss check.
 inline constexpr double kLossFraction = 0.05;
+/// The frequencies of the repeatability check's runs (2 mm each; the thesis' experiment is 1.5 Hz).
+inline constexpr std::array<double, 3> kRepeatFrequenciesHz = {1.0, 1.5, 2.0};
+/// How far the delays found in those runs may spread (ms): twice the accuracy the delay must be
+/// found to (kDelayToleranceMs). A delay that moves more with the motion is not one constant that
+/// synchronisation can subtract.
+inline constexpr double kDelaySpreadMs = 0.2;
 
 /// The cell's own timing, 1.5 Hz, 2 mm: ΔT within kDelayToleranceMs of the truth.
 CheckOutcome checkFindsTheDelay(const CellFactory& make);
@@ -27,8 +36,15 @@ CheckOutcome checkSynchronisedResidual(const CellFactory& make);
 /// A cell set up for ΔT = kOtherDelayMs: that delay is found, and the residual holds.
 CheckOutcome checkFindsAnotherDelay(const CellFactory& make);
 /// A cell losing kLossFraction of its results: every result placed at its own acquisition (or
-/// dropped with a reason), the loss counted, the delay and the residual unharmed.
+/// dropped with a reason), the loss counted, the delay and the residual unharmed. Not verified
+/// without truth.acquisition (no pairing can be checked).
 CheckOutcome checkLostResultsNotMispaired(const CellFactory& make);
+/// Needs no truth: a fresh cell from the factory per run, at each of kRepeatFrequenciesHz; the
+/// delays found spread by at most kDelaySpreadMs.
+CheckOutcome checkDelayRepeatable(const CellFactory& make);
+/// Needs no truth: the cell's own timing; every result placed or dropped with a reason, never
+/// more results than triggers, the loss reported.
+CheckOutcome checkResultsAccountedFor(const CellFactory& make);
 /// The same experiment free-running, results stamped with their arrival: clearly worse.
 CheckOutcome checkFreeRunningIsWorse(const CellFactory& make);
 

@@ -14,9 +14,10 @@
 
 namespace rlw::conformance {
 
-enum class Verdict { kPass, kFail, kSkip };
+enum class Verdict { kPass, kFail, kNotVerified };
 
-/// "pass", "fail", "skip".
+/// "pass", "fail", "not verified" (a figure that needs truth the cell does not offer, or a fault the
+/// cell cannot inject: never counted as passed).
 std::string_view toString(Verdict verdict) noexcept;
 
 /// An adapter as its robots reported themselves (IRobot::info()).
@@ -48,7 +49,7 @@ struct CheckReport {
   std::string robot;    ///< "rx90"
   Verdict verdict = Verdict::kFail;
   std::vector<Figure> figures;
-  std::vector<std::string> messages;  ///< why it failed, or why it was skipped
+  std::vector<std::string> messages;  ///< why it failed, or why it was not verified
   std::string sensor;  ///< the sensor adapter of a cell profile: "emulator"; empty otherwise
 };
 

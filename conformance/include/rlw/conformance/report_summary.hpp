@@ -8,7 +8,7 @@
 
 namespace rlw::conformance {
 
-/// Several lines: the build and the adapters, then per check "PASS|FAIL|SKIP <id>" and one indented
+/// Several lines: the build and the adapters, then per check "PASS|FAIL|NOT VERIFIED <id>" and one indented
 /// line per figure and message, then the counts.
 std::string reportSummary(const ConformanceReport& report);
 

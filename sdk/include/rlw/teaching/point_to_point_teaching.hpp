@@ -59,12 +59,16 @@ struct TaughtSeam {
   TeachingBuffers buffers;
   double length_mm = 0.0;      ///< chord length of the seam locations
   Nanoseconds duration_ns = 0; ///< controller time from the start to the last measurement
+  /// Teach steps that joint 4 or 6 would have taken past its limit, taken after unwinding the wrist
+  /// at rest (rlw/teaching/wrist_unwinding.hpp).
+  std::size_t wrist_unwindings = 0;
 };
 
 /// Teaches the seam (see the file comment). The sensor must be stopped; it is started, and stopped
 /// again on every path. Errors: kNotFound when the seam leaves the field of view (the message says
 /// at which step and after how much), kInvalidArgument for a bad job, the errors of the robot and
-/// sensor calls, kRefused when a move does not complete.
+/// sensor calls, kRefused when a move does not complete. A step refused with kJointLimit (joint 4
+/// or 6 at its limit) is taken again after unwindWrist; refused again, its error is returned.
 Result<TaughtSeam> teachSeam(IRobot& robot, ISensor& sensor, IClock& clock, const LaserLineSensorSpec& spec,
                              const TeachingJob& job);
 

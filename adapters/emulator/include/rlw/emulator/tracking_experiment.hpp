@@ -23,6 +23,7 @@
 #include "rlw/core/result.hpp"
 #include "rlw/emulator/emulated_cell_config.hpp"
 #include "rlw/emulator/weld_sample.hpp"
+#include "rlw/job/reference_tools.hpp"
 #include "rlw/kinematics/actual_robot_model.hpp"
 #include "rlw/seam/standard_seam.hpp"
 #include "rlw/tracking/i_seam_tracker.hpp"
@@ -48,6 +49,14 @@ struct TrackingExperiment {
   /// The sensor pass along the nominal trajectory and the weld (tables 6.1, 6.2).
   double sensor_speed_mm_s = 100.0;
   SeamTrackerConfig tracker;
+  /// The head's tools as mounted on the emulated flange (the cell's truth: where the sensor looks
+  /// from, where the laser fires) and as the host believes them (the job's). Both the reference
+  /// tools by default; the emulated weld (rlw/emulator/weld_experiment.hpp) mounts them off their
+  /// nominal and believes what its calibration found.
+  Pose T_N_L_mounted = referenceLaserTool();
+  Pose T_N_S_mounted = referenceSensorTool();
+  Pose T_N_L_believed = referenceLaserTool();
+  Pose T_N_S_believed = referenceSensorTool();
 
   /// The thesis' parameters for a seam and a mode (line, corner, curved-sine; tables 6.1, 6.2).
   static TrackingExperiment make(StandardSeam seam, TrackingMode mode);
