@@ -83,7 +83,18 @@ int run(const Arguments& args, Io& io) {
   w.endObject();
   w.endObject();
   if (!printLine(io, w.str())) return kExitFailed;
-  if (r->weld.report.error) return reportError(io, kWords, *r->weld.report.error);
+  const TrackingReport& report = r->weld.report;
+  if (report.error) return reportError(io, kWords, *report.error);
+  if (!report.completed) {
+    // The tracker's safety rules stopped it (the robot at the end of its buffer): a weld that did
+    // not reach the seam's end is not a weld to pass.
+    return reportError(io, kWords,
+                       Error::format(ErrorKind::kRefused,
+                                     "the weld stopped after {:.1f} of {:.1f} mm: the tracker accepted {} of {} "
+                                     "results (the output's \"dropped\" says why)",
+                                     r->weld.score.length_welded_mm, r->weld.score.seam_length_mm,
+                                     report.tracker.count(TrackerVerdict::kAccepted), report.results));
+  }
   return kExitOk;
 }
 
@@ -104,8 +115,8 @@ const Command kSimWeldCommand = {
     "nominal skips the calibration. Progress on standard error; prints {\"tools\":..,\"calibration\":\n"
     "{\"simulated_s\":..,\"images\":N,\"T_L_S\":{\"position_error_mm\":..,\"sensorward_position_error_mm\":..}},\n"
     "\"laser_tool\":{\"position_error_mm\":..,\"rotation_error_deg\":..},\"sensor_tool\":{..},\"weld\":{the fields\n"
-    "of rlw sim track}} (tool errors against the mounting's truth). A weld that fails midway prints\n"
-    "its figures with \"error\" and exits 1.",
+    "of rlw sim track}} (tool errors against the mounting's truth). A weld that fails or stops midway\n"
+    "(\"completed\":false) prints its figures and exits 1.",
     sim_weld_command::kOptions,
     sim_weld_command::run};
 

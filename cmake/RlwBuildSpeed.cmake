@@ -1,4 +1,4 @@
-# Build speed (docs/performance.md, "CI build time"): ccache as the compiler launcher when it is
+# Build speed (docs/performance.md, "CI time"): ccache as the compiler launcher when it is
 # installed, the fastest working linker (mold, then lld, then the default), and unity builds.
 # Included before any target is made, since targets take these settings when they are created.
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages that building and testing RLW needs, when they are missing
 # (ccache and mold only speed the build up: CMake uses them when they are there; clang and its
-# runtime build the fuzz target, `cmake --workflow --preset fuzz`).
+# runtime build the sanitizer build and the fuzz target, `cmake --workflow --preset debug`).
 # Idempotent, and silent when everything is already there. Needs root (or sudo) only when
 # something must be installed.
 set -euo pipefail

@@ -88,7 +88,8 @@ TEST(SimWeld, CalibratesOnTheRobotWithErrorsThenWeldsTheCurvedSine) {
   // the robot stops at the end of its buffer and the weld is reported with its error, exit 1.
   const Outcome nominal = runRlw({"sim", "weld", "--tools", "nominal"});
   EXPECT_EQ(nominal.code, 1) << nominal.err;
-  const auto& uncalibrated = parseJson(nominal.out).fields().at("weld").struct_value();
+  const auto nominal_json = parseJson(nominal.out);
+  const auto& uncalibrated = nominal_json.fields().at("weld").struct_value();
   EXPECT_FALSE(uncalibrated.fields().at("completed").bool_value());
   EXPECT_GT(statistic(uncalibrated, "focal_error_mm", "rms"), 1.5);
   EXPECT_LT(field(uncalibrated, "length_welded_mm"), 100.0);

@@ -5,6 +5,8 @@
 #include <array>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "rlw/conformance/rest_figures.hpp"
 #include "rlw/kinematics/igm.hpp"
 
@@ -18,8 +20,8 @@ constexpr Configuration kConfiguration{Shoulder::kLefty, Elbow::kAbove, Wrist::k
 
 }  // namespace
 
-MotionSession::MotionSession(IRobot& robot, IClock& clock, const RobotInfo& info) noexcept
-    : robot_(&robot), clock_(&clock), info_(info) {}
+MotionSession::MotionSession(const RobotUnderTest& robot, const RobotInfo& info) noexcept
+    : robot_(robot.robot), clock_(robot.clock), info_(info), work_frame_(robot.work_frame), workspace_(robot.workspace) {}
 
 Result<MotionSession> MotionSession::open(const RobotUnderTest& robot) {
   if (robot.robot == nullptr || robot.clock == nullptr) {
@@ -31,7 +33,34 @@ Result<MotionSession> MotionSession::open(const RobotUnderTest& robot) {
     return Error::format(ErrorKind::kInvalidArgument, "the robot reports a cycle time of {} ns",
                          info->cycle_time_ns);
   }
-  return MotionSession(*robot.robot, *robot.clock, *info);
+  return MotionSession(robot, *info);
+}
+
+TestTrajectory MotionSession::place(const TestTrajectory& trajectory) const {
+  if (!work_frame_) return trajectory;
+  TestTrajectory placed = trajectory;
+  // The trajectory's own frame F relative to the suite's frame H (the experiments' T_H_F), kept.
+  const Pose T_H_F = conformanceFrame(info_.spec).T_B_F.inverse() * trajectory.frame.T_B_F;
+  placed.frame = Frame{work_frame_->name, work_frame_->T_B_F * T_H_F};
+  return placed;
+}
+
+Status MotionSession::withinWorkspace(const TestTrajectory& trajectory) const {
+  if (!workspace_) return {};
+  const Pose T_H_F = conformanceFrame(info_.spec).T_B_F.inverse() * trajectory.frame.T_B_F;
+  const auto outside = [&](const Pose& T_F_T, const std::string& which) -> Status {
+    const Eigen::Vector3d p = T_H_F.transformPoint(T_F_T.position());
+    if (workspace_->contains(p)) return {};
+    return Error::format(ErrorKind::kUnsupported,
+                         "the {} trajectory's {} lies at ({:.1f}, {:.1f}, {:.1f}) mm in the work frame, outside "
+                         "the robot's workspace {}",
+                         trajectory.name, which, p.x(), p.y(), p.z(), workspace_->describe());
+  };
+  if (const Status s = outside(trajectory.T_F_T_start, "start"); !s) return s;
+  for (std::size_t i = 0; i < trajectory.points.size(); ++i) {
+    if (const Status s = outside(trajectory.points[i].T_F_T, fmt::format("location {}", i + 1)); !s) return s;
+  }
+  return {};
 }
 
 Status MotionSession::drain(bool keep) {
@@ -79,7 +108,9 @@ Result<RobotStatus> MotionSession::waitForRest(Nanoseconds limit_ns) {
   return status;
 }
 
-Status MotionSession::moveToStart(const TestTrajectory& trajectory) {
+Status MotionSession::moveToStart(const TestTrajectory& unplaced) {
+  if (const Status inside = withinWorkspace(unplaced); !inside.ok()) return inside;
+  const TestTrajectory trajectory = place(unplaced);
   if (const Status powered = robot_->enablePower(); !powered.ok()) return powered;
   const Result<JointVector> here = robot_->here();
   if (!here.ok()) return here.error();
@@ -102,7 +133,8 @@ Status MotionSession::moveToStart(const TestTrajectory& trajectory) {
   return drain(false);
 }
 
-Status MotionSession::beginRecord(const TestTrajectory& trajectory) {
+Status MotionSession::beginRecord(const TestTrajectory& unplaced) {
+  const TestTrajectory trajectory = place(unplaced);
   if (const Status drained = drain(false); !drained.ok()) return drained;
   record_ = MotionRecord{};
   record_.motion = trajectory.name;
@@ -120,7 +152,7 @@ Status MotionSession::start(const TestTrajectory& trajectory, std::size_t count)
   if (const Status begun = beginRecord(trajectory); !begun.ok()) return begun;
   const std::span<const PathPoint> points(trajectory.points.data(),
                                           std::min(count, trajectory.points.size()));
-  if (const Status started = robot_->startTrajectory(trajectory.tool, trajectory.frame, points);
+  if (const Status started = robot_->startTrajectory(trajectory.tool, place(trajectory).frame, points);
       !started.ok()) {
     return started;
   }

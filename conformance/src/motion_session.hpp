@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <span>
 
 #include "rlw/conformance/motion_record.hpp"
@@ -24,7 +25,15 @@ class MotionSession {
   IRobot& robot() noexcept { return *robot_; }
   IClock& clock() noexcept { return *clock_; }
 
-  /// Powers the robot and moves it in joint space to the trajectory's start, in the configuration
+  /// The trajectory in the robot's work frame (RobotUnderTest::work_frame): its frame moved from
+  /// conformanceFrame(spec) onto the work frame, the path in it unchanged. moveToStart, beginRecord
+  /// and start place what they are given; without a work frame it is unchanged.
+  TestTrajectory place(const TestTrajectory& trajectory) const;
+  /// kUnsupported, naming the first location outside it, when the trajectory (its start and every
+  /// location, in the work frame) leaves RobotUnderTest::workspace.
+  Status withinWorkspace(const TestTrajectory& trajectory) const;
+
+  /// withinWorkspace, then powers the robot and moves it in joint space to the trajectory's start, in the configuration
   /// lefty-above-positive of the nominal model (IGM near the current joints), and waits until it
   /// rests there; forgets the joint stream so far.
   Status moveToStart(const TestTrajectory& trajectory);
@@ -45,13 +54,15 @@ class MotionSession {
   const MotionRecord& record() const noexcept { return record_; }
 
  private:
-  MotionSession(IRobot& robot, IClock& clock, const RobotInfo& info) noexcept;
+  MotionSession(const RobotUnderTest& robot, const RobotInfo& info) noexcept;
   Status drain(bool keep);
   Status restTicks(Nanoseconds limit_ns, RobotStatus& status);
 
   IRobot* robot_;
   IClock* clock_;
   RobotInfo info_;
+  std::optional<Frame> work_frame_;
+  std::optional<Workspace> workspace_;
   Nanoseconds next_tick_ns_ = 0;
   MotionRecord record_;
 };

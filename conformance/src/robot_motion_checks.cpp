@@ -103,6 +103,10 @@ std::optional<MotionSession> openSession(const RobotUnderTest& robot, CheckOutco
 
 // Moves to the start and starts the trajectory with its first `count` points.
 bool begin(MotionSession& session, const TestTrajectory& t, std::size_t count, CheckOutcome& outcome) {
+  if (const Status inside = session.withinWorkspace(t); !inside.ok()) {
+    outcome.skipped = "not verified: " + std::string(inside.error().message());
+    return false;
+  }
   if (const Status s = session.moveToStart(t); !s.ok()) {
     problem(outcome, t.name + ": moving to the start", s.error());
     return false;
@@ -334,7 +338,7 @@ CheckOutcome checkEmergencyStopDecelerates(const RobotUnderTest& robot) {
     outcome.problems.push_back(
         fmt::format("{}: RobotStatus::emergency_stop is false while it is engaged", motion));
   }
-  const TestTrajectory t = stopTrajectory(session->info().spec);
+  const TestTrajectory t = session->place(stopTrajectory(session->info().spec));
   expectRefused(outcome, motion + ": enablePower with the emergency stop engaged",
                 session->robot().enablePower());
   expectRefused(outcome, motion + ": startTrajectory with the emergency stop engaged",
@@ -358,11 +362,12 @@ CheckOutcome checkMotionWithPowerOffRefused(const RobotUnderTest& robot) {
     return outcome;
   }
   if (before->powered) outcome.problems.push_back("RobotStatus::powered is true after disablePower");
-  const TestTrajectory t = lineTrajectory(session->info().spec);
-  if (const Status begun = session->beginRecord(t); !begun.ok()) {
+  const TestTrajectory line = lineTrajectory(session->info().spec);
+  if (const Status begun = session->beginRecord(line); !begun.ok()) {
     problem(outcome, "draining the joint stream", begun.error());
     return outcome;
   }
+  const TestTrajectory t = session->place(line);
   const Pose& target = t.points.front().T_F_T;
   expectRefused(outcome, "startTrajectory without power", r.startTrajectory(t.tool, t.frame, t.points));
   expectRefused(outcome, "appendTrajectory without power", r.appendTrajectory(t.points));

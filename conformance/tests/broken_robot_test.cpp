@@ -13,6 +13,8 @@
 #include "rlw/conformance/robot_motion_checks.hpp"
 #include "rlw/conformance/robot_motion_suite.hpp"
 #include "rlw/conformance/runner.hpp"
+#include "rlw/conformance/test_trajectory.hpp"
+#include "rlw/conformance/workspace.hpp"
 #include "rlw/emulator/emulated_cell.hpp"
 
 namespace rlw::conformance::test {
@@ -177,6 +179,43 @@ TEST(BrokenRobot, WithoutTheEmergencyStopHookTheCheckIsSkipped) {
   EXPECT_NE(outcome.skipped->find("press_emergency_stop"), std::string::npos);
   EXPECT_TRUE(outcome.figures.empty());
   EXPECT_TRUE(outcome.problems.empty());
+}
+
+// ---- where the motions are: the work frame and the workspace ------------------------------------
+
+TEST(WorkFrame, TheMotionsGoWhereTheVendorPutsThem) {
+  const Frame suite = conformanceFrame(RobotSpec::rx90());
+  // 30 mm aside and 20 mm up from the thesis' placement: the arm reaches it, every check holds.
+  RobotUnderTest shifted = brokenEmulator(Fault::kNone);
+  shifted.work_frame = Frame{"vendor", Pose::translation(0.0, 30.0, 20.0) * suite.T_B_F};
+  const CheckOutcome near = checkPassesThroughEveryLocation(shifted);
+  EXPECT_TRUE(near.passed()) << testing::PrintToString(near.problems);
+  // 3 m away the arm reaches nothing: the check fails at the start, so the frame was used.
+  RobotUnderTest far = brokenEmulator(Fault::kNone);
+  far.work_frame = Frame{"vendor", Pose::translation(3000.0, 0.0, 0.0) * suite.T_B_F};
+  const CheckOutcome away = checkPassesThroughEveryLocation(far);
+  EXPECT_FALSE(away.passed());
+  ASSERT_FALSE(away.problems.empty());
+  EXPECT_NE(away.problems.front().find("does not suit this robot"), std::string::npos) << away.problems.front();
+}
+
+TEST(WorkFrame, AMotionOutsideTheWorkspaceIsNotVerified) {
+  RobotUnderTest small = brokenEmulator(Fault::kNone);
+  // The line runs 200 mm along x of the work frame; a box 100 mm long cannot hold it.
+  small.workspace = Workspace::box({-50.0, -50.0, -10.0}, {100.0, 50.0, 10.0});
+  const CheckOutcome outcome = checkPassesThroughEveryLocation(small);
+  ASSERT_TRUE(outcome.skipped.has_value());
+  EXPECT_EQ(outcome.skipped->rfind("not verified: the line trajectory's location", 0), 0U) << *outcome.skipped;
+  EXPECT_NE(outcome.skipped->find("outside the robot's workspace [-50, 100] × [-50, 50] × [-10, 10] mm"),
+            std::string::npos)
+      << *outcome.skipped;
+  EXPECT_TRUE(outcome.problems.empty());
+  // A box that holds every motion changes nothing.
+  RobotUnderTest roomy = brokenEmulator(Fault::kNone);
+  roomy.workspace = Workspace::box({-300.0, -400.0, -50.0}, {400.0, 400.0, 50.0});
+  const CheckOutcome inside = checkPassesThroughEveryLocation(roomy);
+  EXPECT_TRUE(inside.passed()) << testing::PrintToString(inside.problems);
+  EXPECT_FALSE(inside.skipped.has_value());
 }
 
 void reportFailedFigure() {
