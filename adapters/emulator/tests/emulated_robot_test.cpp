@@ -3,6 +3,10 @@
 // that fail change nothing, and no allocation in the controller cycle.
 #include "rlw/emulator/emulated_robot.hpp"
 
+#include <array>
+#include <string>
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "allocation_counter.hpp"
@@ -218,6 +222,40 @@ TEST(Robot, CallsThatFailChangeNothing) {
     return drainSamples(cell->robot());
   };
   expectSameStreams(run(false), run(true));
+}
+
+TEST(Robot, ATriggerRateOutsideItsRangeIsRefusedAndTheControllerRunsOn) {
+  // Found by the protocol's fuzzer: a rate of 1e-114 Hz (positive and finite) made the period in
+  // ns overflow and the controller's trigger loop never end. Refused now, with the range; the
+  // schedule and the cycle as they were.
+  auto cell = makeCell();
+  for (const auto& [rate_hz, phase_ns] : {std::pair{1.2e-114, Nanoseconds{0}}, std::pair{0.009, Nanoseconds{0}},
+                                          std::pair{10001.0, Nanoseconds{0}}, std::pair{200.0, Nanoseconds{-1}},
+                                          std::pair{200.0, kMaxTriggerPhaseNs + 1}}) {
+    TriggerSchedule schedule;
+    schedule.enabled = true;
+    schedule.rate_hz = rate_hz;
+    schedule.phase_ns = phase_ns;
+    const Status refused = cell->robot().setTriggerSchedule(schedule);
+    ASSERT_FALSE(refused.ok()) << rate_hz << " Hz, " << phase_ns << " ns";
+    EXPECT_EQ(refused.error().kind(), ErrorKind::kInvalidArgument);
+    EXPECT_NE(std::string(refused.error().message()).find("out of range; allowed"), std::string::npos)
+        << refused.error().message();
+  }
+  ASSERT_TRUE(cell->sleepFor(100'000'000).ok());
+  std::array<TriggerEvent, 8> events;
+  const Result<std::size_t> none = cell->robot().drainTriggerEvents(events);
+  ASSERT_TRUE(none.ok());
+  EXPECT_EQ(*none, 0U);
+  // The range's ends are schedules.
+  TriggerSchedule slowest;
+  slowest.enabled = true;
+  slowest.rate_hz = kMinTriggerRateHz;
+  EXPECT_TRUE(cell->robot().setTriggerSchedule(slowest).ok());
+  ASSERT_TRUE(cell->sleepFor(100'000'000).ok());
+  const Result<std::size_t> first = cell->robot().drainTriggerEvents(events);
+  ASSERT_TRUE(first.ok());
+  EXPECT_EQ(*first, 1U);  // the first at once, the next 100 s later
 }
 
 TEST(Robot, TheControllerCycleDoesNotAllocateAlongATrajectory) {

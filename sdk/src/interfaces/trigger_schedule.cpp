@@ -6,11 +6,13 @@
 namespace rlw {
 
 Status TriggerSchedule::validate() const noexcept {
-  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
-    return Error::format(ErrorKind::kInvalidArgument, "trigger rate {} Hz must be positive and finite", rate_hz);
+  if (!(rate_hz >= kMinTriggerRateHz && rate_hz <= kMaxTriggerRateHz)) {
+    return Error::format(ErrorKind::kInvalidArgument, "trigger rate {} Hz is out of range; allowed {} to {} Hz",
+                         rate_hz, kMinTriggerRateHz, kMaxTriggerRateHz);
   }
-  if (phase_ns < 0) {
-    return Error::format(ErrorKind::kInvalidArgument, "trigger phase {} ns must not be negative", phase_ns);
+  if (phase_ns < 0 || phase_ns > kMaxTriggerPhaseNs) {
+    return Error::format(ErrorKind::kInvalidArgument, "trigger phase {} ns is out of range; allowed 0 to {} ns (an hour)",
+                         phase_ns, kMaxTriggerPhaseNs);
   }
   return {};
 }

@@ -51,7 +51,7 @@ class FixedRing;
 
 class EmulatedRobot final : public IRobot {
  public:
-  static constexpr double kMaxTriggerRateHz = 10000.0;
+  static constexpr double kMaxTriggerRateHz = ::rlw::kMaxTriggerRateHz;  // the SDK's bound (trigger_schedule.hpp)
 
   ~EmulatedRobot() override;
   EmulatedRobot(const EmulatedRobot&) = delete;
