@@ -8,9 +8,12 @@ target_compile_definitions(rlw_tool_tests PRIVATE
   RLW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(rlw_tool_tests rlw)
 # `rlw serve` runs as a separate process in the tests (serve_command_test.cpp).
-# The suites of the adapter "remote" are registered in this binary too (rlw_cli links them); run on
-# their own they have no server and skip: they run here through `rlw conformance --robot tcp://...`.
-rlw_add_gtest(NAME rlw_tool_tests TARGET rlw_tool_tests SHARDS 2 COST 100 TIMEOUT 900 FILTER -remote/*:HostileProcess.*)
+# The suites of the adapters "remote" and "emulator" are registered in this binary too (rlw_cli
+# links them). Run as plain tests the remote ones have no server, and the emulator's would run the
+# suite once more: both run here through `rlw conformance` (Conformance.*, Serve.*), as a vendor runs
+# them, and nowhere else.
+rlw_add_gtest(NAME rlw_tool_tests TARGET rlw_tool_tests SHARDS 2 COST 100 TIMEOUT 900
+              FILTER -remote/*:emulator/*:HostileProcess.*)
 # The tests that measure a child's peak memory run in a process of their own: on Linux a child's
 # ru_maxrss includes what it had resident before its exec, a copy of its parent's — small here,
 # hundreds of MB in a test process that has served a conformance run under the sanitizers.

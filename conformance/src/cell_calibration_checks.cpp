@@ -315,16 +315,20 @@ CheckOutcome checkCalibrationAccuracy(const NamedCalibrationCell& cell, Calibrat
   // T_L_S is compared in the sensor-ward laser frame (thesis 3.4: x_L toward the sensor), which the
   // head defines; in the laser tool's own frame its x axis is the flange's, and a robot error that
   // turns the wrist turns it (docs/calibration.md). That figure is kept for information.
-  const auto addCombined = [&](const CalibrationOutcome& c, const std::string& suffix, const std::string& about) {
+  // In L' the sensor's place about the beam is its frame's turn: the rotation is thresholded too.
+  // Without robot errors the laser tool's frame is the truth's, and the figure in it holds as well.
+  const auto addCombined = [&](const CalibrationOutcome& c, const std::string& suffix, const std::string& about,
+                               bool laser_frame_checked) {
     const Pose estimate = inSensorwardLaserFrame(c.result.estimate);
     const Pose truth = inSensorwardLaserFrame(*c.truth);
     o.add({"position_error" + suffix + "_mm", estimate.distanceTo(truth), t.error_mm, about + ", in the sensor-ward laser frame"});
-    o.add({"rotation_error" + suffix + "_deg", radToDeg(estimate.angleTo(truth)), std::nullopt,
+    o.add({"rotation_error" + suffix + "_deg", radToDeg(estimate.angleTo(truth)), kCombinedRotationErrorDeg,
            about + ", in the sensor-ward laser frame"});
-    o.add({"laser_tool_frame_position_error" + suffix + "_mm", c.result.estimate.distanceTo(*c.truth), std::nullopt,
+    o.add({"laser_tool_frame_position_error" + suffix + "_mm", c.result.estimate.distanceTo(*c.truth),
+           laser_frame_checked ? std::optional<double>(t.error_mm) : std::nullopt,
            about + ", in the frame of the laser tool it started from"});
   };
-  addCombined(*run, "", where);
+  addCombined(*run, "", where, true);
   // The combined transform with robot errors: its own measurement, given the laser tool as found
   // without them (the thesis' claim: no robot motion enters it), then end to end, the laser tool
   // found on the same robot.
@@ -343,7 +347,7 @@ CheckOutcome checkCalibrationAccuracy(const NamedCalibrationCell& cell, Calibrat
     o.problems.push_back(fmt::format("with robot errors the calibration did not converge: {}",
                                      robot->result.error ? robot->result.error->describe() : std::string("no error")));
   }
-  addCombined(*robot, "_with_robot_errors", "T_L_S with robot errors, the laser tool found without them");
+  addCombined(*robot, "_with_robot_errors", "T_L_S with robot errors, the laser tool found without them", false);
   const std::optional<CalibrationOutcome> end_to_end = calibrate(cell, procedure, with, with_errors);
   if (!end_to_end || !end_to_end->truth) return o;
   if (!end_to_end->result.converged) {
@@ -352,7 +356,8 @@ CheckOutcome checkCalibrationAccuracy(const NamedCalibrationCell& cell, Calibrat
                                                               : std::string("no error")));
     return o;
   }
-  addCombined(*end_to_end, "_end_to_end", "T_L_S and the laser tool it started from, both with robot errors");
+  addCombined(*end_to_end, "_end_to_end", "T_L_S and the laser tool it started from, both with robot errors",
+              false);
   return o;
 }
 

@@ -4,8 +4,10 @@
 
 #include <cstdlib>
 #include <optional>
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <unordered_set>
 
 #include <fmt/format.h>
 
@@ -183,12 +185,21 @@ CheckOutcome checkResultsAccountedFor(const CellFactory& make) {
   if (!run) return o;
   o.add(unaccountedResults(*run));
   o.add(resultsLost(*run));
+  // Every result names a trigger that was sent, and no trigger is named twice: what the
+  // synchroniser drops as a duplicate or an unknown index is the cell's fault, not an accounting.
+  std::unordered_set<std::uint64_t> sent;
+  for (const TriggerEvent& t : run->record.triggers) sent.insert(t.index);
+  std::unordered_set<std::uint64_t> seen;
+  std::size_t repeated = 0;
+  std::size_t unknown = 0;
+  for (const SensorResult& r : run->record.results) {
+    if (!seen.insert(r.trigger_index).second) ++repeated;
+    if (sent.count(r.trigger_index) == 0) ++unknown;
+  }
+  o.add({"repeated_results", static_cast<double>(repeated), 0.0, run->name});
+  o.add({"results_of_no_trigger", static_cast<double>(unknown), 0.0, run->name});
   o.add({"results", static_cast<double>(run->record.results.size()), std::nullopt, run->name});
   o.add({"triggers", static_cast<double>(run->record.triggers.size()), std::nullopt, run->name});
-  if (run->record.results.size() > run->record.triggers.size()) {
-    o.problems.push_back(fmt::format("{} triggers brought {} results: more results than triggers",
-                                     run->record.triggers.size(), run->record.results.size()));
-  }
   return o;
 }
 

@@ -53,7 +53,7 @@ Figure trapezoidResidual(const MotionRecord& record, JointStream stream) {
   const bool desired = stream == JointStream::kDesired;
   const JointVector thresholds =
       desired ? JointVector(ts * ts * acceleration / 4.0)
-              : JointVector(ts * ts * acceleration / 2.0 + JointVector::Constant(1e-5));
+              : JointVector(ts * ts * acceleration / 2.0 + JointVector::Constant(10.0 * record.encoderResolutionRad()));
   WorstJoint worst(desired ? "desired_trapezoid_residual_rad" : "measured_trapezoid_residual_rad",
                    thresholds);
   for (std::size_t k = 1; k < record.samples.size(); ++k) {

@@ -37,17 +37,21 @@ Result<MotionSession> MotionSession::open(const RobotUnderTest& robot) {
 }
 
 TestTrajectory MotionSession::place(const TestTrajectory& trajectory) const {
-  if (!work_frame_) return trajectory;
+  if (!work_frame_ || trajectory.in_work_frame) return trajectory;
   TestTrajectory placed = trajectory;
   // The trajectory's own frame F relative to the suite's frame H (the experiments' T_H_F), kept.
   const Pose T_H_F = conformanceFrame(info_.spec).T_B_F.inverse() * trajectory.frame.T_B_F;
   placed.frame = Frame{work_frame_->name, work_frame_->T_B_F * T_H_F};
+  placed.in_work_frame = true;
   return placed;
 }
 
 Status MotionSession::withinWorkspace(const TestTrajectory& trajectory) const {
   if (!workspace_) return {};
-  const Pose T_H_F = conformanceFrame(info_.spec).T_B_F.inverse() * trajectory.frame.T_B_F;
+  // F in the work frame (H until it is placed; the locations, not the blends between them, which
+  // stay within a few millimetres of them).
+  const Pose& T_B_W = trajectory.in_work_frame ? work_frame_->T_B_F : conformanceFrame(info_.spec).T_B_F;
+  const Pose T_H_F = T_B_W.inverse() * trajectory.frame.T_B_F;
   const auto outside = [&](const Pose& T_F_T, const std::string& which) -> Status {
     const Eigen::Vector3d p = T_H_F.transformPoint(T_F_T.position());
     if (workspace_->contains(p)) return {};
@@ -140,6 +144,7 @@ Status MotionSession::beginRecord(const TestTrajectory& unplaced) {
   record_.motion = trajectory.name;
   record_.spec = info_.spec;
   record_.cycle_ns = info_.cycle_time_ns;
+  record_.encoder_resolution_rad = info_.encoder_resolution_rad;
   record_.tool = trajectory.tool;
   record_.frame = trajectory.frame;
   record_.T_F_T_start = trajectory.T_F_T_start;

@@ -11,7 +11,9 @@ RestFigures restFigures(const MotionRecord& record) {
   RestFigures r{{"final_position_error_um", 0.0, 1.0, record.motion},
                 {"final_orientation_error_urad", 0.0, 1.0, record.motion},
                 {"final_joint_speed_rad_s", 0.0, 1e-9, record.motion},
-                {"settled_measured_position_error_mm", 0.0, 0.05, record.motion}};
+                {"settled_measured_position_error_mm", 0.0,
+                 kSettledMeasuredErrorMm + 6.0 * record.encoderResolutionRad() * record.spec.geometry.maxReachMm(),
+                 record.motion}};
   if (record.samples.empty() || record.points.empty()) {
     for (Figure* f : {&r.position_error, &r.orientation_error, &r.joint_speed, &r.measured_position_error}) {
       f->value = std::numeric_limits<double>::infinity();

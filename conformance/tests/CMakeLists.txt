@@ -5,4 +5,7 @@ file(GLOB RLW_CONFORMANCE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 add_executable(rlw_conformance_tests ${RLW_CONFORMANCE_TEST_SOURCES})
 target_link_libraries(rlw_conformance_tests PRIVATE rlw::conformance rlw::conformance_adapters rlw::emulator
                       protobuf::libprotobuf GTest::gtest_main rlw_test_options)
-rlw_add_gtest(NAME rlw_conformance_tests TARGET rlw_conformance_tests COST 40)
+# The emulator's suites are registered in this binary (rlw::conformance_adapters); as plain tests they
+# would run the whole suite once more than the tool's tests do (`rlw conformance`): left out. The
+# runner's tests run the profiles they need through runConformance, in a child of their own.
+rlw_add_gtest(NAME rlw_conformance_tests TARGET rlw_conformance_tests COST 40 FILTER -emulator/*)

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "rlw/calibration/calibration_setup.hpp"
+#include "rlw/core/units.hpp"
 #include "rlw/conformance/calibration_cell_under_test.hpp"
 #include "rlw/conformance/cell_calibration_checks.hpp"
 #include "rlw/emulator/emulated_calibration_cell.hpp"
@@ -100,6 +101,26 @@ TEST(CellCalibrationChecks, ATenthOfAMillimetreOffFailsTheAccuracyOnly) {
   EXPECT_GT(accuracy.find("position_error_mm")->value, 0.08);
   EXPECT_TRUE(checkCalibrationConverges(cell, CalibrationProcedure::kSensorTool).passed());
   EXPECT_TRUE(checkCalibrationResiduals(cell, CalibrationProcedure::kSensorTool).passed());
+}
+
+TEST(CellCalibrationChecks, ASensorFoundAsideOfItsPlaceAboutTheBeamFailsTheCombinedAccuracy) {
+  // The sensor's origin moved 0.5° about the beam (0.48 mm aside at its 55 mm), its frame not
+  // turned: in the sensor-ward frame no position error, but the sensor's frame turned by 0.5°
+  // against the beam–sensor plane, which the rotation threshold catches. (Turning the whole of
+  // T_L_S about the beam is only another x axis of L: the same in L', rightly.)
+  const NamedCalibrationCell cell = cellWith("aside", alteredReference([](CalibrationResult& r) {
+    if (r.procedure != CalibrationProcedure::kCombined) return;
+    const Eigen::Vector3d p = r.estimate.position();
+    const Eigen::Vector3d moved = Pose::rotZ(degToRad(0.5)).transformPoint(p);
+    r.estimate = Pose::translation(moved - p) * r.estimate;
+  }));
+  const CheckOutcome accuracy = checkCalibrationAccuracy(cell, CalibrationProcedure::kCombined);
+  EXPECT_FALSE(accuracy.passed());
+  ASSERT_NE(accuracy.find("position_error_mm"), nullptr);
+  EXPECT_LT(accuracy.find("position_error_mm")->value, 0.05);
+  ASSERT_NE(accuracy.find("rotation_error_deg"), nullptr);
+  EXPECT_GT(accuracy.find("rotation_error_deg")->value, kCombinedRotationErrorDeg);
+  EXPECT_GT(accuracy.find("laser_tool_frame_position_error_mm")->value, 0.4);
 }
 
 TEST(CellCalibrationChecks, ACalibrationThatDoesNotConvergeFails) {

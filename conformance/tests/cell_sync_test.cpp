@@ -321,6 +321,8 @@ TEST(BrokenCell, WithoutTheTruthTheRepeatabilityAndTheAccountingAreStillChecked)
   EXPECT_TRUE(accounted.passed()) << testing::PrintToString(accounted.problems);
   EXPECT_FALSE(accounted.skipped.has_value());
   EXPECT_EQ(accounted.find("unaccounted_results")->value, 0.0);
+  EXPECT_EQ(accounted.find("repeated_results")->value, 0.0);
+  EXPECT_EQ(accounted.find("results_of_no_trigger")->value, 0.0);
 }
 
 TEST(BrokenCell, ADelayThatMovesFromRunToRunFailsTheRepeatability) {
@@ -337,6 +339,11 @@ TEST(BrokenCell, ADelayThatMovesFromRunToRunFailsTheRepeatability) {
 TEST(BrokenCell, ResultsRepeatedFailTheAccounting) {
   const CheckOutcome accounted = checkResultsAccountedFor(brokenCell({SensorFault::kRepeatsResults}));
   EXPECT_FALSE(accounted.passed());
+  EXPECT_TRUE(accounted.problems.empty()) << testing::PrintToString(accounted.problems);
+  const Figure* repeated = expectFigure(accounted, "repeated_results");
+  ASSERT_NE(repeated, nullptr);
+  EXPECT_GT(repeated->value, 50.0);  // every tenth of about 800
+  EXPECT_EQ(accounted.find("results_of_no_trigger")->value, 0.0);
 }
 
 TEST(BrokenCell, ConditionsTheCellCannotMakeSkipWithTheReason) {

@@ -35,6 +35,25 @@ TEST(TrapezoidResidual, AVelocityHalfACycleLateFailsAtFullAcceleration) {
   EXPECT_TRUE(trapezoidResidual(r, JointStream::kMeasured).passed());
 }
 
+TEST(TrapezoidResidual, TheMeasuredBoundScalesWithTheEncoderStepTheRobotReports) {
+  // Measured joints quantised to a step three times the bound that assumes the emulator's 1 µrad:
+  // the quantisation alone leaves residuals of up to a step, beyond it.
+  MotionRecord r = trapezoidalRecord(0.5, 0.5);
+  const double kStep = 3.0 * *trapezoidResidual(r, JointStream::kMeasured).threshold;
+  for (JointSample& s : r.samples) {
+    for (Eigen::Index j = 0; j < 6; ++j) s.q_measured_rad[j] = kStep * std::round(s.q_desired_rad[j] / kStep);
+    s.qd_measured_rad_s = s.qd_desired_rad_s;
+  }
+  const Figure assumed = trapezoidResidual(r, JointStream::kMeasured);
+  EXPECT_FALSE(assumed.passed()) << describe(assumed);
+  EXPECT_GT(assumed.value, 10.0 * kAssumedEncoderResolutionRad);
+  r.encoder_resolution_rad = kStep;  // reported by the robot (RobotInfo)
+  const Figure reported = trapezoidResidual(r, JointStream::kMeasured);
+  EXPECT_TRUE(reported.passed()) << describe(reported);
+  // Ten steps of the reported encoder in the bound (of whichever joint came nearest to it).
+  EXPECT_GT(*reported.threshold, 10.0 * kStep);
+}
+
 TEST(VelocityJump, WithinTheAccelerationLimitPassesAndAStepFails) {
   MotionRecord r = trapezoidalRecord(0.99, 0.5);
   const Figure ok = velocityJump(r);

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "rlw/core/units.hpp"
+#include "rlw/interfaces/robot_info.hpp"
 #include "rlw/seam/standard_seam.hpp"
 
 namespace rlw {
@@ -39,9 +40,10 @@ Status EmulatedCellConfig::validate() const noexcept {
                          motion.cycle_ns);
   }
   if (Status s = joint_controller.validate(); !s.ok()) return s;
-  if (!(encoder_resolution_rad > 0.0) || !std::isfinite(encoder_resolution_rad)) {
-    return Error::format(ErrorKind::kInvalidArgument, "encoder resolution {} rad must be positive and finite",
-                         encoder_resolution_rad);
+  if (!(encoder_resolution_rad > 0.0 && encoder_resolution_rad <= kMaxEncoderResolutionRad)) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "encoder resolution {} rad is out of range; allowed above 0 up to {} rad (RobotInfo's bound)",
+                         encoder_resolution_rad, kMaxEncoderResolutionRad);
   }
   if (elasticity.enabled) {
     if (Status s = elasticity.validate(); !s.ok()) return s;

@@ -150,6 +150,7 @@ Result<RobotInfo> EmulatedRobot::info() {
   info.spec = spec_;
   info.cycle_time_ns = cycle_ns_;
   info.trajectory_capacity = trajectory_capacity_;
+  info.encoder_resolution_rad = encoder_resolution_rad_;
   return info;
 }
 

@@ -200,6 +200,7 @@ void write(const RobotInfo& in, wire::RobotInfo& out) {
   write(in.spec, *out.mutable_spec());
   out.set_cycle_time_ns(in.cycle_time_ns);
   out.set_trajectory_capacity(in.trajectory_capacity);
+  out.set_encoder_resolution_rad(in.encoder_resolution_rad);
 }
 
 void write(const RobotStatus& in, wire::RobotStatus& out) {
@@ -398,6 +399,11 @@ Status read(const wire::RobotInfo& in, RobotInfo& out, std::string_view what) {
   info.adapter_version = in.adapter_version();
   info.cycle_time_ns = in.cycle_time_ns();
   info.trajectory_capacity = static_cast<std::size_t>(in.trajectory_capacity());
+  if (!(in.encoder_resolution_rad() >= 0.0 && in.encoder_resolution_rad() <= kMaxEncoderResolutionRad)) {
+    return Error::format(ErrorKind::kInvalidArgument, "{} = {} rad is out of range; allowed 0 to {} rad",
+                         child(what, "encoder_resolution_rad"), in.encoder_resolution_rad(), kMaxEncoderResolutionRad);
+  }
+  info.encoder_resolution_rad = in.encoder_resolution_rad();
   out = std::move(info);
   return {};
 }

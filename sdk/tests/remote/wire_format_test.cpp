@@ -124,14 +124,27 @@ TEST(WireValues, TheRobotsValuesCrossUnchanged) {
   info.spec = RobotSpec::rx130();
   info.cycle_time_ns = 4'000'000;
   info.trajectory_capacity = 1000;
+  info.encoder_resolution_rad = 2.5e-6;
   wire::RobotInfo wi;
   detail::write(info, wi);
   RobotInfo info_back;
   ASSERT_TRUE(detail::read(wi, info_back, "info").ok());
+  EXPECT_EQ(info_back.encoder_resolution_rad, 2.5e-6);
   EXPECT_EQ(info_back.spec.name, "rx130");
   EXPECT_EQ(info_back.spec.geometry.rl4_mm, info.spec.geometry.rl4_mm);
   EXPECT_EQ(info_back.spec.limits.max_acceleration_rad_s2, info.spec.limits.max_acceleration_rad_s2);
   EXPECT_EQ(info_back.trajectory_capacity, 1000U);
+  // A resolution that is no encoder's is refused, naming the field and the range.
+  for (const double bad : {-1e-6, 0.02, std::numeric_limits<double>::quiet_NaN()}) {
+    wire::RobotInfo wrong = wi;
+    wrong.set_encoder_resolution_rad(bad);
+    RobotInfo untouched;
+    const Status refused = detail::read(wrong, untouched, "info");
+    ASSERT_FALSE(refused.ok()) << bad;
+    EXPECT_NE(std::string(refused.error().message()).find("info.encoder_resolution_rad"), std::string::npos)
+        << refused.error().message();
+    EXPECT_EQ(untouched.trajectory_capacity, 0U);  // nothing written on a refusal
+  }
 
   RobotStatus status;
   status.time_ns = 123'456'789;

@@ -36,6 +36,10 @@ struct ProcedureThresholds {
   double error_deg;  ///< negative: the rotation error is reported, not checked
 };
 ProcedureThresholds procedureThresholds(CalibrationProcedure procedure) noexcept;
+/// The combined transform's rotation error in the sensor-ward laser frame (°): there the sensor's
+/// place about the beam is the turn of its frame, so a sensor found 5 mm aside at 100 mm from the
+/// beam shows as 2.9°. The combined procedure's own repeatability threshold.
+inline constexpr double kCombinedRotationErrorDeg = 0.2;
 
 /// Seed 1, the cell's own robot: converged, each iterating step's last correction below the
 /// profile's threshold, and the corrections shrinking while above it.

@@ -42,8 +42,8 @@ CheckOutcome checkLostResultsNotMispaired(const CellFactory& make);
 /// Needs no truth: a fresh cell from the factory per run, at each of kRepeatFrequenciesHz; the
 /// delays found spread by at most kDelaySpreadMs.
 CheckOutcome checkDelayRepeatable(const CellFactory& make);
-/// Needs no truth: the cell's own timing; every result placed or dropped with a reason, never
-/// more results than triggers, the loss reported.
+/// Needs no truth: the cell's own timing; every result placed or dropped with a reason, none naming
+/// a trigger twice or a trigger that was not sent, the loss reported.
 CheckOutcome checkResultsAccountedFor(const CellFactory& make);
 /// The same experiment free-running, results stamped with their arrival: clearly worse.
 CheckOutcome checkFreeRunningIsWorse(const CellFactory& make);

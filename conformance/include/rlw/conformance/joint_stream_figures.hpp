@@ -21,7 +21,8 @@ enum class JointStream { kDesired, kMeasured };
 /// (the trapezoid rule). Exact velocities of a motion within the acceleration limit q̈_max leave
 /// r ≤ T_s² q̈_max / 4 (an acceleration jump from +q̈_max to −q̈_max inside a period), the threshold
 /// for the desired stream. Measured velocities are commonly the encoder difference over a cycle,
-/// half a cycle late, and quantised: the threshold is T_s² q̈_max / 2 + 1e-5 rad.
+/// half a cycle late, and quantised: the threshold is T_s² q̈_max / 2 + 10 encoder steps
+/// (MotionRecord::encoderResolutionRad: RobotInfo's, or 1 µrad when the robot reports none).
 Figure trapezoidResidual(const MotionRecord& record, JointStream stream);
 
 /// "max_joint_velocity_jump_rad_s": the largest |q̇_d,k − q̇_d,k−1| of the desired stream, against

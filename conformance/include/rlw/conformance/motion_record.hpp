@@ -17,10 +17,16 @@
 
 namespace rlw::conformance {
 
+/// The encoder step the thresholds assume for a robot that reports none (RobotInfo): the emulated
+/// cell's, 1 µrad (a 22-bit encoder over a turn, near what an RX90's resolver gives).
+inline constexpr double kAssumedEncoderResolutionRad = 1e-6;
+
 struct MotionRecord {
   std::string motion;  ///< the trajectory's name, for messages
   RobotSpec spec;      ///< the nominal model the robot reports (RobotInfo::spec)
   Nanoseconds cycle_ns = 4'000'000;
+  /// RobotInfo::encoder_resolution_rad; 0: not reported (kAssumedEncoderResolutionRad is used).
+  double encoder_resolution_rad = 0.0;
   Tool tool;
   Frame frame;
   Pose T_F_T_start;
@@ -35,6 +41,10 @@ struct MotionRecord {
   Pose toolPose(const JointVector& q) const noexcept;
   /// toolPose() of the desired joints of every sample.
   std::vector<Pose> desiredToolPoses() const;
+  /// The encoder step the thresholds on measured joints use: the reported one, or the assumed.
+  double encoderResolutionRad() const noexcept {
+    return encoder_resolution_rad > 0.0 ? encoder_resolution_rad : kAssumedEncoderResolutionRad;
+  }
   /// Seconds from the start command, for messages.
   double secondsSinceStart(Nanoseconds t_ns) const noexcept { return nsToSeconds(t_ns - t_start_ns); }
 };

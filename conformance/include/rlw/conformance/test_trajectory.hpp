@@ -32,6 +32,8 @@ struct TestTrajectory {
   /// The geometry the locations program, in F, where the trajectory has one (the thesis'
   /// experiments); empty for the random paths.
   std::vector<ProgrammedPiece> geometry;
+  /// Moved onto the robot's work frame already (MotionSession::place): placing it again is a no-op.
+  bool in_work_frame = false;
 };
 
 /// The thesis' laser tool L (table 5.2).
