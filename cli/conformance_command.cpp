@@ -11,6 +11,7 @@
 #include "command.hpp"
 #include "json_writer.hpp"
 #include "rlw/conformance/certificate_json.hpp"
+#include "rlw/conformance/html_report.hpp"
 #include "rlw/conformance/junit_xml.hpp"
 #include "rlw/conformance/profile.hpp"
 #include "rlw/conformance/remote_target.hpp"
@@ -60,6 +61,7 @@ constexpr OptionSpec kOptions[] = {
     OptionSpec::names("profile", "the profiles to run, comma-separated (default: all; --list names them)", 8,
                       checkWith<conformance::findProfile>),
     OptionSpec::outputFile("junit", "also write JUnit XML to this file"),
+    OptionSpec::outputFile("html", "also write a self-contained HTML report to this file"),
     OptionSpec::outputFile("json", "write the JSON certificate to this file instead of standard output"),
     OptionSpec::flag("list", "print the adapters, profiles and checks as JSON and run nothing").withNothingElse(),
 };
@@ -168,6 +170,11 @@ int run(const Arguments& args, Io& io) {
       return reportError(io, kWords, written.error());
     }
   }
+  if (args.has("html")) {
+    if (const Status written = writeOutputFile(args, "html", conformance::htmlReport(*report)); !written) {
+      return reportError(io, kWords, written.error());
+    }
+  }
   if (args.has("json")) {
     if (const Status written = writeOutputFile(args, "json", certificate + '\n'); !written) {
       return reportError(io, kWords, written.error());
@@ -184,7 +191,7 @@ const Command kConformanceCommand = {
     "conformance",
     "certify robot (and sensor) adapters: run the conformance profiles, write the certificate",
     "rlw conformance --robot NAME[,NAME...] [--sensor NAME[,NAME...]] [--profile NAME[,NAME...]]\n"
-    "                [--junit FILE] [--json FILE] | --list\n"
+    "                [--junit FILE] [--html FILE] [--json FILE] | --list\n"
     "rlw conformance --robot tcp://HOST:PORT [--sensor tcp://HOST:PORT] [--token-file F] [--tls-ca F] ...",
     "Runs the conformance profiles against the adapters this build certifies, each check on a fresh\n"
     "robot (or cell), with googletest in a child of this process. The robot profiles (Robot.Motion)\n"
@@ -194,7 +201,7 @@ const Command kConformanceCommand = {
     "JSON certificate (suite, SDK and git versions, the robot and sensor adapters, every check with\n"
     "its verdict and its figures against their thresholds) on standard output, or writes it to\n"
     "--json FILE; prints a readable summary, one line per check and per figure, on standard error;\n"
-    "writes JUnit XML to --junit FILE. Exit code 0 when every check passed or was not verified, 1 when\n"
+    "writes JUnit XML to --junit FILE and a self-contained HTML report to --html FILE. Exit code 0 when every check passed or was not verified, 1 when\n"
     "one failed or a file could not be written, 2 for an unknown robot, sensor or profile, a cell\n"
     "profile without --sensor, or a --sensor no chosen profile uses. Files are written whole or not at\n"
     "all (a temporary file beside them, renamed when complete). Both profiles take about a second\n"

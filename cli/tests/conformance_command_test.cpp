@@ -55,10 +55,20 @@ TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
 
 TEST(Conformance, TheCertificateGoesToTheJsonFileInstead) {
   const std::string path = temporaryPath("certificate.json");
-  const Outcome o =
-      runRlw({"conformance", "--robot", "emulator", "--profile", "Robot.Motion", "--json", path});
+  const std::string html = temporaryPath("report.html");
+  const Outcome o = runRlw(
+      {"conformance", "--robot", "emulator", "--profile", "Robot.Motion", "--json", path, "--html", html});
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_TRUE(o.out.empty());
+  // The HTML report beside it: a row per check, each passed.
+  const std::string page = readFile(html);
+  std::size_t rows = 0;
+  for (std::size_t at = page.find("<tr class=\"pass\" id=\"emulator/RobotMotion."); at != std::string::npos;
+       at = page.find("<tr class=\"pass\" id=\"emulator/RobotMotion.", at + 1)) {
+    ++rows;
+  }
+  EXPECT_EQ(rows, 26U);
+  EXPECT_EQ(page.find("class=\"fail\""), std::string::npos);
   const auto json = parseJson(readFile(path));
   EXPECT_EQ(json.fields().at("profiles").list_value().values(0).string_value(), "Robot.Motion");
   EXPECT_EQ(json.fields().at("checks").list_value().values_size(), 26);

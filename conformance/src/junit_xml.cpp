@@ -5,41 +5,13 @@
 
 #include <fmt/format.h>
 
+#include "markup_escape.hpp"
+
 namespace rlw::conformance {
 namespace {
 
-std::string escape(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      case '\n':
-        out += "&#10;";
-        break;
-      default:
-        // Other control characters are not allowed in XML 1.0.
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t') out += c;
-    }
-  }
-  return out;
-}
-
 std::string property(std::string_view name, double value) {
-  return fmt::format("        <property name=\"{}\" value=\"{}\"/>\n", escape(name), value);
+  return fmt::format("        <property name=\"{}\" value=\"{}\"/>\n", escapeMarkup(name), value);
 }
 
 }  // namespace
@@ -66,10 +38,10 @@ std::string junitXml(const ConformanceReport& report) {
       skipped += c->verdict == Verdict::kNotVerified ? 1 : 0;
     }
     out += fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\" skipped=\"{}\" errors=\"0\">\n",
-                       escape(suite), checks.size(), failures, skipped);
+                       escapeMarkup(suite), checks.size(), failures, skipped);
     for (const CheckReport* c : checks) {
       out += fmt::format("    <testcase name=\"{}\" classname=\"{}\">\n",
-                         escape(c->id.substr(suite.size() + 1)), escape(suite));
+                         escapeMarkup(c->id.substr(suite.size() + 1)), escapeMarkup(suite));
       if (!c->figures.empty()) {
         out += "      <properties>\n";
         for (const Figure& f : c->figures) {
@@ -82,11 +54,11 @@ std::string junitXml(const ConformanceReport& report) {
       for (const std::string& m : c->messages) messages += (messages.empty() ? "" : "\n") + m;
       if (c->verdict == Verdict::kFail) {
         const std::string first = c->messages.empty() ? std::string("failed") : c->messages.front();
-        out += fmt::format("      <failure message=\"{}\">{}</failure>\n", escape(first), escape(messages));
+        out += fmt::format("      <failure message=\"{}\">{}</failure>\n", escapeMarkup(first), escapeMarkup(messages));
       } else if (c->verdict == Verdict::kNotVerified) {
         // JUnit has no "not verified": CI tools show <skipped>, whose message says which it is.
         const std::string why = messages.starts_with("not verified") ? messages : "not verified: " + messages;
-        out += fmt::format("      <skipped message=\"{}\"/>\n", escape(why));
+        out += fmt::format("      <skipped message=\"{}\"/>\n", escapeMarkup(why));
       }
       out += "    </testcase>\n";
     }

@@ -10,6 +10,7 @@
 
 #include "rlw/conformance/certificate_json.hpp"
 #include "rlw/conformance/certificate_verification.hpp"
+#include "rlw/conformance/html_report.hpp"
 #include "rlw/conformance/junit_xml.hpp"
 #include "rlw/conformance/report_summary.hpp"
 #include "rlw/conformance/runner.hpp"
@@ -129,6 +130,28 @@ TEST(JunitXml, OneTestcasePerCheckWithPropertiesFailuresAndSkips) {
   EXPECT_NE(xml.find("<property name=\"threshold_stop_time_s\" value=\"0.11\"/>"), std::string::npos);
   EXPECT_NE(xml.find("&amp; &lt;more&gt;"), std::string::npos);
   EXPECT_NE(xml.find("<skipped message=\"not verified: no hook\"/>"), std::string::npos);
+}
+
+TEST(HtmlReport, OnePageWithEveryCheckItsVerdictAndFiguresAndNothingFetched) {
+  const std::string html = htmlReport(sampleReport());
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0U);
+  EXPECT_NE(html.find("<h1 class=\"fail\">RLW conformance: fail</h1>"), std::string::npos);
+  EXPECT_NE(html.find("3 checks: 1 passed, 1 failed, 1 not verified"), std::string::npos);
+  // A row per check, its class its verdict.
+  EXPECT_NE(html.find("<tr class=\"pass\" id=\"acme/RobotMotion.PassesThroughEveryLocation/rx90\">"), std::string::npos);
+  EXPECT_NE(html.find("<tr class=\"fail\" id=\"acme/RobotMotion.StopDecelerates/rx90\">"), std::string::npos);
+  EXPECT_NE(html.find("<tr class=\"not-verified\" id=\"acme/RobotMotion.EmergencyStopDecelerates/rx90\">"
+                      "<td>acme/RobotMotion.EmergencyStopDecelerates/rx90</td><td class=\"verdict\">not verified</td>"),
+            std::string::npos);
+  // The failed figure beyond its threshold, the figure for information without one.
+  EXPECT_NE(html.find("<td>stop_time_s</td><td class=\"num\">0.3</td><td class=\"num\">&gt; 0.11</td>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<td>info_only</td><td class=\"num\">7</td><td class=\"num\">—</td>"), std::string::npos);
+  EXPECT_NE(html.find("&amp; &lt;more&gt;"), std::string::npos);  // messages escaped
+  EXPECT_EQ(html.find("<h2>Robot.Motion</h2>"), html.rfind("<h2>Robot.Motion</h2>"));  // one table a profile
+  // Self-contained: no script, no link, no source fetched.
+  for (const char* fetch : {"<script", "<link", "src=", "href=", "http"}) EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
 }
 
 TEST(ReportSummary, AVerdictPerCheckAndEveryFigureAgainstItsThreshold) {

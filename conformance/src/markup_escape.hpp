@@ -1,0 +1,13 @@
+// markup_escape.hpp — text for XML and HTML (the JUnit XML and the HTML report): the five markup
+// characters as entities, a newline as &#10;, and the other control characters, which XML 1.0 does
+// not allow, left out.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace rlw::conformance {
+
+std::string escapeMarkup(std::string_view text);
+
+}  // namespace rlw::conformance
