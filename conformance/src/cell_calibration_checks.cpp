@@ -314,7 +314,7 @@ CheckOutcome checkCalibrationAccuracy(const NamedCalibrationCell& cell, Calibrat
   }
   // T_L_S is compared in the sensor-ward laser frame (thesis 3.4: x_L toward the sensor), which the
   // head defines; in the laser tool's own frame its x axis is the flange's, and a robot error that
-  // turns the wrist turns it (docs/calibration.md). That figure is kept for information.
+  // turns the wrist turns it (docs/calibration.md). That figure is kept, checked only without robot errors.
   // In L' the sensor's place about the beam is its frame's turn: the rotation is thresholded too.
   // Without robot errors the laser tool's frame is the truth's, and the figure in it holds as well.
   const auto addCombined = [&](const CalibrationOutcome& c, const std::string& suffix, const std::string& about,

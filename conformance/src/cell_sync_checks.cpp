@@ -2,9 +2,9 @@
 // definitions in docs/conformance.md).
 #include "rlw/conformance/cell_sync_checks.hpp"
 
+#include <cstdint>
 #include <cstdlib>
 #include <optional>
-#include <cstdint>
 #include <string>
 #include <string_view>
 #include <unordered_set>

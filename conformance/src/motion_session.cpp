@@ -50,7 +50,7 @@ Status MotionSession::withinWorkspace(const TestTrajectory& trajectory) const {
   if (!workspace_) return {};
   // F in the work frame (H until it is placed; the locations, not the blends between them, which
   // stay within a few millimetres of them).
-  const Pose& T_B_W = trajectory.in_work_frame ? work_frame_->T_B_F : conformanceFrame(info_.spec).T_B_F;
+  const Pose T_B_W = trajectory.in_work_frame ? work_frame_->T_B_F : conformanceFrame(info_.spec).T_B_F;
   const Pose T_H_F = T_B_W.inverse() * trajectory.frame.T_B_F;
   const auto outside = [&](const Pose& T_F_T, const std::string& which) -> Status {
     const Eigen::Vector3d p = T_H_F.transformPoint(T_F_T.position());
