@@ -260,12 +260,8 @@ Result<std::size_t> EmulatedRobot::drainJointSamples(std::span<JointSample> out)
 
 Status EmulatedRobot::setTriggerSchedule(const TriggerSchedule& schedule) {
   cell_->catchUp();
+  // validate() bounds the rate to kMaxTriggerRateHz, which the cycle's trigger reserve is sized for.
   if (Status valid = schedule.validate(); !valid.ok()) return valid;
-  if (schedule.rate_hz > kMaxTriggerRateHz) {
-    return Error::format(ErrorKind::kInvalidArgument,
-                         "trigger rate {} Hz: the emulated controller sends at most {} Hz", schedule.rate_hz,
-                         kMaxTriggerRateHz);
-  }
   schedule_ = schedule;
   schedule_start_ns_ = cell_->clock_.now() + schedule.phase_ns;
   schedule_count_ = 0;
