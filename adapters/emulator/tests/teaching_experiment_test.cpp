@@ -120,7 +120,7 @@ TEST(Reteaching, ASensorAtTheToolMeasuresTheActualSeamAlongAnOffsetTrajectory) {
 }
 
 TEST(TeachingExperiment, TheCornerRunsJointFourIntoItsLimitAndTheWristIsUnwoundAtRest) {
-  // The corner turns the tool 90° and winds joint 4 by about 115°; on the robot with encoder offsets
+  // The corner turns the tool 90° and winds joint 4 by about 110°; on the robot with encoder offsets
   // the tractrix's path takes it from −150° to −270° before the end. The refused step is taken
   // again after a turn of the wrist at rest, and the weld is as good as elsewhere.
   TeachingExperiment e;

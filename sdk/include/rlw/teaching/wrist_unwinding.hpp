@@ -1,6 +1,6 @@
 // rlw/teaching/wrist_unwinding.hpp — unwinding the wrist at rest: joints 4 and 6 turn more than a
 // full turn (the RX90's ±270°), so a pose has two joint solutions for each, a turn apart. A path that
-// turns the tool one way (the corner of thesis 5.4 turns it 90° and winds joint 4 by about 115°)
+// turns the tool one way (the corner of thesis 5.4 turns it 90° and winds joint 4 by about 110°)
 // can run a joint into its limit from a start that the other solution would have left room for.
 // A controller cannot re-wind mid-path; at rest it can: the same pose with the joint a turn the
 // other way (docs/tracking.md, "Point-to-point teaching").
