@@ -1,12 +1,14 @@
 // emulated_served_cell.hpp — the emulated cell as `rlw serve` serves it (docs/protocol.md): a
-// remote::ServedCell over an EmulatedCell, with the controls of a test cell — a fresh cell under
-// the conditions a conformance check asks for (the sensor's delay and loss), the emergency-stop
-// button, the truth of every image, the seam to start the sine experiment on.
+// remote::ServedCell over the emulator's test cell (rlw/emulator/emulated_test_cell.hpp), with its
+// controls — a fresh cell under the conditions a conformance check asks for (the sensor's delay and
+// loss), the emergency-stop button, the truth of every image, the seam to start the sine experiment
+// on.
 #pragma once
 
 #include <memory>
 
 #include "rlw/emulator/emulated_cell.hpp"
+#include "rlw/emulator/emulated_test_cell.hpp"
 #include "rlw/remote/served_cell.hpp"
 
 namespace rlw::cli {
@@ -17,11 +19,11 @@ class EmulatedServedCell final : public remote::ServedCell {
   static Result<std::unique_ptr<EmulatedServedCell>> create(const EmulatedCellConfig& config);
 
   std::string name() const override { return "emulator"; }
-  IRobot* robot() override { return &cell_->robot(); }
-  ILaser* laser() override { return &cell_->laser(); }
-  IClock* clock() override { return cell_.get(); }
+  IRobot* robot() override { return &cell_.cell().robot(); }
+  ILaser* laser() override { return &cell_.cell().laser(); }
+  IClock* clock() override { return &cell_.cell(); }
   ICamera* camera() override { return nullptr; }
-  ISensor* sensor() override { return &cell_->sensor(); }
+  ISensor* sensor() override { return &cell_.cell().sensor(); }
 
   bool offersCellControl() const override { return true; }
   /// A fresh cell from the config with the setup's delay (through the sensor's fixed latency) and
@@ -33,14 +35,14 @@ class EmulatedServedCell final : public remote::ServedCell {
   Result<std::uint64_t> trueResultsLost() override;
   Result<remote::SeamStart> seamStart() override;
 
-  EmulatedCell& cell() noexcept { return *cell_; }
+  EmulatedCell& cell() noexcept { return cell_.cell(); }
 
  private:
-  EmulatedServedCell(const EmulatedCellConfig& config, std::unique_ptr<EmulatedCell> cell)
+  EmulatedServedCell(const EmulatedCellConfig& config, EmulatedTestCell cell)
       : config_(config), cell_(std::move(cell)) {}
 
   EmulatedCellConfig config_;
-  std::unique_ptr<EmulatedCell> cell_;
+  EmulatedTestCell cell_;
 };
 
 }  // namespace rlw::cli

@@ -1,5 +1,5 @@
 // sim_motion_command.cpp — `rlw sim motion`: the line and corner experiments of thesis 6.4.4 on the
-// emulated robot (adapters/emulator: MotionExperiment, MotionFigures), with a summary of the desired
+// emulated robot (the SDK's rlw/experiments: MotionExperiment, MotionFigures), with a summary of the desired
 // motion and the tracking error, and optionally every cycle as CSV.
 #include <iterator>
 #include <string>
@@ -11,8 +11,8 @@
 #include "svg_plot.hpp"
 #include "rlw/core/units.hpp"
 #include "rlw/emulator/emulated_cell.hpp"
-#include "rlw/emulator/motion_experiment.hpp"
-#include "rlw/emulator/motion_figures.hpp"
+#include "rlw/experiments/motion_experiment.hpp"
+#include "rlw/experiments/motion_figures.hpp"
 
 namespace rlw::cli {
 namespace sim_motion_command {

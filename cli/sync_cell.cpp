@@ -53,24 +53,11 @@ Result<SyncCell> makeSyncCell(const SyncCellOptions& options) {
   EmulatedCellConfig config = EmulatedCellConfig::defaults();
   config.seed = options.seed;
   config.sensor.timing = *timing;
-  config.sensor.faults.loss_fraction = options.loss_fraction;
-  Result<std::unique_ptr<EmulatedCell>> made = EmulatedCell::create(config);
+  const Result<EmulatedTestCell> made = EmulatedTestCell::create(config, {std::nullopt, options.loss_fraction});
   if (!made.ok()) return made.error();
-  SyncCell out;
-  out.cell = std::shared_ptr<EmulatedCell>(std::move(*made));
-  EmulatedCell& cell = *out.cell;
-  const Result<Pose> start = cell.firstSeamMidpoint();
-  if (!start.ok()) return Error(ErrorKind::kInternal, start.error().message());
-  conformance::CellUnderTest& u = out.under_test;
-  u.robot = &cell.robot();
-  u.sensor = &cell.sensor();
-  u.clock = &cell;
-  u.sensor_tool = Tool{"sensor", cell.config().T_N_S};
-  u.T_B_S_start = *start;
-  u.truth.delay_ns = cell.config().sensor.timing.meanDelayNs();
-  u.truth.results_lost = [c = &cell] { return c->sensor().counters().lost; };
-  u.owner = out.cell;
-  return out;
+  Result<conformance::CellUnderTest> under_test = conformance::emulatedCellUnderTest(*made);
+  if (!under_test.ok()) return under_test.error();
+  return SyncCell{made->shared(), std::move(*under_test)};
 }
 
 int syncPeriods(double frequency_hz) {

@@ -10,6 +10,7 @@
 
 #include "arguments.hpp"
 #include "rlw/conformance/cell_under_test.hpp"
+#include "rlw/conformance/emulated_cell_under_test.hpp"
 #include "rlw/conformance/sync_run.hpp"
 #include "rlw/core/result.hpp"
 #include "rlw/emulator/emulated_cell.hpp"

@@ -38,6 +38,7 @@ target_link_libraries(rlw_conformance INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,rl
 # The registrations name the emulated cell: built with it.
 if(RLW_BUILD_EMULATOR)
   add_library(rlw_conformance_adapters_archive STATIC ${CMAKE_CURRENT_SOURCE_DIR}/adapters/registered_adapters.cpp)
+  target_include_directories(rlw_conformance_adapters_archive PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/adapters/include)
   target_link_libraries(rlw_conformance_adapters_archive PUBLIC rlw::conformance rlw::emulator PRIVATE rlw_compile_options)
   add_library(rlw_conformance_adapters INTERFACE)
   add_library(rlw::conformance_adapters ALIAS rlw_conformance_adapters)

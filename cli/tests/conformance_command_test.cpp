@@ -1,40 +1,58 @@
-// conformance_command_test.cpp — `rlw conformance`: the emulator passes every check of
-// Robot.Motion, and with its sensor every check of Cell.Sync; the certificate on standard output or
-// in a file, the summary on standard error, the JUnit XML; the listing; unknown names and a cell
-// profile without a sensor as usage errors.
+// conformance_command_test.cpp — `rlw conformance`: the emulator passes every check of every
+// profile — Robot.Motion, Cell.Sync, Cell.Calibration and Cell.Tracking with its sensor — with its
+// figures; the certificate in a file, the summary on standard error, the JUnit XML and the HTML
+// report beside it, all from one run (emulator_certificate.hpp); the certificate verifies and an
+// edited one does not; the listing; unknown names and a cell profile without a sensor as usage
+// errors.
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
-#include "run_rlw.hpp"
+#include "emulator_certificate.hpp"
 
 namespace rlw::cli::test {
 namespace {
 
 std::string temporaryPath(const std::string& name) { return testing::TempDir() + "rlw_conformance_" + name; }
 
+// Every profile: 26 checks of Robot.Motion (13 for each arm), 7 of Cell.Sync, 5 of Cell.Tracking and
+// those of Cell.Calibration.
+constexpr std::size_t kRobotMotionChecks = 26;
+
 TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
-  const std::string junit = temporaryPath("junit.xml");
-  const Outcome o = runRlw({"conformance", "--robot", "emulator", "--junit", junit});
-  ASSERT_EQ(o.code, 0) << o.err;
-  ASSERT_EQ(lines(o.out).size(), 1U);
-  const auto json = parseJson(o.out);
-  const auto& f = json.fields();
+  const EmulatorCertificate& run = emulatorCertificate();
+  ASSERT_EQ(run.outcome.code, 0) << run.outcome.err;
+  EXPECT_TRUE(run.outcome.out.empty());  // the certificate went to --json
+  ASSERT_EQ(lines(run.json).size(), 1U);
+  const auto& f = run.certificate.fields();
   EXPECT_EQ(f.at("verdict").string_value(), "pass");
   EXPECT_EQ(f.at("suite_version").string_value(), "0.5.0");
+  EXPECT_EQ(f.at("schema").string_value(), "rlw.conformance.certificate/2");
   EXPECT_FALSE(f.at("sdk_version").string_value().empty());
   EXPECT_FALSE(f.at("git_revision").string_value().empty());
+  const std::string date = f.at("date_utc").string_value();
+  EXPECT_EQ(date.size(), 20U) << date;  // 2026-12-16T09:10:42Z
+  EXPECT_EQ(date.back(), 'Z') << date;
+  EXPECT_FALSE(f.at("machine").string_value().empty());
+  EXPECT_EQ(f.at("digest_sha256").string_value().size(), 64U);
+  const auto& profiles = f.at("profiles").list_value().values();
+  ASSERT_EQ(profiles.size(), 4);
+  EXPECT_EQ(profiles[0].string_value(), "Robot.Motion");
   const auto& adapters = f.at("adapters").list_value().values();
   ASSERT_EQ(adapters.size(), 2);  // the emulated RX90 and RX130
   EXPECT_EQ(adapters[0].struct_value().fields().at("name").string_value(), "emulator");
   EXPECT_FALSE(adapters[0].struct_value().fields().at("version").string_value().empty());
-  const auto& checks = f.at("checks").list_value().values();
-  ASSERT_EQ(checks.size(), 26);
-  EXPECT_EQ(number(f.at("passed")), 26.0);
-  for (const auto& c : checks) {
-    const auto& check = c.struct_value().fields();
-    EXPECT_EQ(check.at("verdict").string_value(), "pass") << check.at("id").string_value();
-    EXPECT_EQ(check.at("profile").string_value(), "Robot.Motion");
+  const auto checks = static_cast<std::size_t>(f.at("checks").list_value().values_size());
+  EXPECT_GT(checks, kRobotMotionChecks + 7 + 5);
+  EXPECT_EQ(number(f.at("passed")), static_cast<double>(checks));
+  for (const auto& c : f.at("checks").list_value().values()) {
+    EXPECT_EQ(c.struct_value().fields().at("verdict").string_value(), "pass")
+        << c.struct_value().fields().at("id").string_value();
+  }
+  const std::vector<google::protobuf::Struct> motion = checksOfProfile(run.certificate, "Robot.Motion");
+  ASSERT_EQ(motion.size(), kRobotMotionChecks);
+  for (const auto& c : motion) {
+    const auto& check = c.fields();
     const auto& figures = check.at("figures").list_value().values();
     EXPECT_FALSE(figures.empty()) << check.at("id").string_value();
     for (const auto& figure : figures) {
@@ -43,53 +61,47 @@ TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
       EXPECT_LE(number(fig.at("value")), number(fig.at("threshold"))) << fig.at("name").string_value();
     }
   }
-  EXPECT_NE(o.err.find("PASS emulator/RobotMotion.PassesThroughEveryLocation/rx90"), std::string::npos)
-      << o.err;
-  EXPECT_NE(o.err.find("max_location_miss_um"), std::string::npos);
-  EXPECT_NE(o.err.find("26 checks: 26 passed, 0 failed, 0 not verified: PASS"), std::string::npos) << o.err;
-  const std::string xml = readFile(junit);
-  EXPECT_NE(xml.find("tests=\"26\" failures=\"0\""), std::string::npos) << xml.substr(0, 300);
-  EXPECT_NE(xml.find("<property name=\"threshold_max_joint_velocity_jump_rad_s\""), std::string::npos);
-  std::remove(junit.c_str());
+  const std::string& err = run.outcome.err;
+  EXPECT_NE(err.find("PASS emulator/RobotMotion.PassesThroughEveryLocation/rx90"), std::string::npos) << err;
+  EXPECT_NE(err.find("max_location_miss_um"), std::string::npos);
+  const std::string total = std::to_string(checks);
+  EXPECT_NE(err.find(total + " checks: " + total + " passed, 0 failed, 0 not verified: PASS"), std::string::npos)
+      << err;
+  EXPECT_NE(run.junit.find("tests=\"" + total + "\" failures=\"0\""), std::string::npos) << run.junit.substr(0, 300);
+  EXPECT_NE(run.junit.find("<property name=\"threshold_max_joint_velocity_jump_rad_s\""), std::string::npos);
 }
 
-TEST(Conformance, TheCertificateGoesToTheJsonFileInstead) {
-  const std::string path = temporaryPath("certificate.json");
-  const std::string html = temporaryPath("report.html");
-  const Outcome o = runRlw(
-      {"conformance", "--robot", "emulator", "--profile", "Robot.Motion", "--json", path, "--html", html});
-  ASSERT_EQ(o.code, 0) << o.err;
-  EXPECT_TRUE(o.out.empty());
-  // The HTML report beside it: a row per check, each passed.
-  const std::string page = readFile(html);
+TEST(Conformance, TheHtmlReportBesideItHasAPassingRowPerCheck) {
+  const EmulatorCertificate& run = emulatorCertificate();
+  ASSERT_EQ(run.outcome.code, 0) << run.outcome.err;
   std::size_t rows = 0;
-  for (std::size_t at = page.find("<tr class=\"pass\" id=\"emulator/RobotMotion."); at != std::string::npos;
-       at = page.find("<tr class=\"pass\" id=\"emulator/RobotMotion.", at + 1)) {
+  for (std::size_t at = run.html.find("<tr class=\"pass\" id=\"emulator/RobotMotion."); at != std::string::npos;
+       at = run.html.find("<tr class=\"pass\" id=\"emulator/RobotMotion.", at + 1)) {
     ++rows;
   }
-  EXPECT_EQ(rows, 26U);
-  EXPECT_EQ(page.find("class=\"fail\""), std::string::npos);
-  const auto json = parseJson(readFile(path));
-  EXPECT_EQ(json.fields().at("profiles").list_value().values(0).string_value(), "Robot.Motion");
-  EXPECT_EQ(json.fields().at("checks").list_value().values_size(), 26);
-  EXPECT_EQ(json.fields().at("schema").string_value(), "rlw.conformance.certificate/2");
-  const std::string date = json.fields().at("date_utc").string_value();
-  EXPECT_EQ(date.size(), 20U) << date;  // 2026-12-16T09:10:42Z
-  EXPECT_EQ(date.back(), 'Z') << date;
-  EXPECT_FALSE(json.fields().at("machine").string_value().empty());
-  EXPECT_EQ(json.fields().at("digest_sha256").string_value().size(), 64U);
+  EXPECT_EQ(rows, kRobotMotionChecks);
+  EXPECT_EQ(run.html.find("class=\"fail\""), std::string::npos);
+}
+
+TEST(Conformance, TheCertificateVerifiesAndAnEditedOneDoesNot) {
+  const EmulatorCertificate& run = emulatorCertificate();
+  ASSERT_EQ(run.outcome.code, 0) << run.outcome.err;
+  const std::string path = temporaryPath("certificate.json");
+  std::ofstream(path, std::ios::binary) << run.json;  // as written
+  const auto& f = run.certificate.fields();
+  const auto checks = static_cast<std::size_t>(f.at("checks").list_value().values_size());
 
   // As written, it verifies; given bare or as --certificate.
   const Outcome verified = runRlw({"conformance", "verify", path});
   ASSERT_EQ(verified.code, 0) << verified.err;
   const auto summary = parseJson(verified.out);
   EXPECT_TRUE(summary.fields().at("verified").bool_value());
-  EXPECT_EQ(summary.fields().at("digest_sha256").string_value(), json.fields().at("digest_sha256").string_value());
-  EXPECT_EQ(summary.fields().at("checks").number_value(), 26.0);
+  EXPECT_EQ(summary.fields().at("digest_sha256").string_value(), f.at("digest_sha256").string_value());
+  EXPECT_EQ(summary.fields().at("checks").number_value(), static_cast<double>(checks));
   EXPECT_EQ(runRlw({"conformance", "verify", "--certificate", path}).code, 0);
 
   // One figure's value edited by a single digit: detected, exit 1, both digests named.
-  std::string text = readFile(path);
+  std::string text = run.json;
   const std::size_t at = text.find("\"value\":");
   ASSERT_NE(at, std::string::npos);
   std::size_t digit = text.find_first_of("123456789", at);
@@ -102,10 +114,11 @@ TEST(Conformance, TheCertificateGoesToTheJsonFileInstead) {
   EXPECT_NE(edited.err.find("was edited after it was written"), std::string::npos) << edited.err;
 
   // A verdict turned from fail to pass the same way; and a file that is no certificate.
-  std::string flipped = readFile(path);
-  const std::size_t passed_at = flipped.find("\"passed\":26");
+  std::string flipped = run.json;
+  const std::string passed = "\"passed\":" + std::to_string(checks);
+  const std::size_t passed_at = flipped.find(passed);
   ASSERT_NE(passed_at, std::string::npos);
-  flipped.replace(passed_at, 12, "\"passed\":25");
+  flipped.replace(passed_at, passed.size(), "\"passed\":" + std::to_string(checks - 1));
   std::ofstream(edited_path, std::ios::binary) << flipped;
   EXPECT_EQ(runRlw({"conformance", "verify", edited_path}).code, 1);
   std::ofstream(edited_path, std::ios::binary) << "{\"checks\":[], \"colour\":\"green\"}";
@@ -119,18 +132,13 @@ TEST(Conformance, TheCertificateGoesToTheJsonFileInstead) {
 }
 
 TEST(Conformance, TheEmulatedCellAndTheThesisTrackerPassEveryCheckOfCellTracking) {
-  const Outcome o =
-      runRlw({"conformance", "--robot", "emulator", "--sensor", "emulator", "--profile", "Cell.Tracking"});
-  ASSERT_EQ(o.code, 0) << o.err;
-  const auto json = parseJson(o.out);
-  const auto& f = json.fields();
-  EXPECT_EQ(f.at("verdict").string_value(), "pass");
-  const auto& checks = f.at("checks").list_value().values();
-  ASSERT_EQ(checks.size(), 5);
-  EXPECT_EQ(number(f.at("passed")), 5.0);
+  const EmulatorCertificate& run = emulatorCertificate();
+  ASSERT_EQ(run.outcome.code, 0) << run.outcome.err;
+  const std::vector<google::protobuf::Struct> checks = checksOfProfile(run.certificate, "Cell.Tracking");
+  ASSERT_EQ(checks.size(), 5U);
   bool found_line = false;
   for (const auto& c : checks) {
-    const auto& check = c.struct_value().fields();
+    const auto& check = c.fields();
     EXPECT_EQ(check.at("verdict").string_value(), "pass") << check.at("id").string_value();
     if (check.at("name").string_value() != "TracksTheLineWithoutRobotErrors") continue;
     for (const auto& figure : check.at("figures").list_value().values()) {
@@ -142,31 +150,31 @@ TEST(Conformance, TheEmulatedCellAndTheThesisTrackerPassEveryCheckOfCellTracking
     }
   }
   EXPECT_TRUE(found_line);
-  EXPECT_NE(o.err.find("PASS emulator/CellTracking.KeepsTheSensorOnTheSeam/rx90_thesis_with_emulator"),
+  EXPECT_NE(run.outcome.err.find("PASS emulator/CellTracking.KeepsTheSensorOnTheSeam/rx90_thesis_with_emulator"),
             std::string::npos)
-      << o.err;
+      << run.outcome.err;
 }
 
 TEST(Conformance, TheEmulatedCellPassesEveryCheckOfCellSync) {
-  const Outcome o =
-      runRlw({"conformance", "--robot", "emulator", "--sensor", "emulator", "--profile", "Cell.Sync"});
-  ASSERT_EQ(o.code, 0) << o.err;
-  const auto json = parseJson(o.out);
-  const auto& f = json.fields();
-  EXPECT_EQ(f.at("verdict").string_value(), "pass");
-  EXPECT_EQ(f.at("profiles").list_value().values(0).string_value(), "Cell.Sync");
+  const EmulatorCertificate& run = emulatorCertificate();
+  ASSERT_EQ(run.outcome.code, 0) << run.outcome.err;
+  const auto& f = run.certificate.fields();
+  EXPECT_EQ(f.at("profiles").list_value().values(1).string_value(), "Cell.Sync");
+  ASSERT_EQ(f.at("sensors").list_value().values_size(), 1);
   const auto& sensor = f.at("sensors").list_value().values(0).struct_value().fields();
   EXPECT_EQ(sensor.at("name").string_value(), "emulator");
+  EXPECT_EQ(sensor.at("reported_name").string_value(), "emulator");
   EXPECT_FALSE(sensor.at("version").string_value().empty());
-  const auto& checks = f.at("checks").list_value().values();
-  ASSERT_EQ(checks.size(), 7);
-  EXPECT_EQ(number(f.at("passed")), 7.0);
+  const std::vector<google::protobuf::Struct> checks = checksOfProfile(run.certificate, "Cell.Sync");
+  ASSERT_EQ(checks.size(), 7U);
   bool found_delay = false;
   for (const auto& c : checks) {
-    const auto& check = c.struct_value().fields();
+    const auto& check = c.fields();
     EXPECT_EQ(check.at("verdict").string_value(), "pass") << check.at("id").string_value();
     EXPECT_EQ(check.at("sensor").string_value(), "emulator");
     EXPECT_EQ(check.at("robot").string_value(), "rx90");
+    EXPECT_EQ(check.at("id").string_value(),
+              "emulator/CellSync." + check.at("name").string_value() + "/rx90_with_emulator");
     for (const auto& figure : check.at("figures").list_value().values()) {
       const auto& fig = figure.struct_value().fields();
       if (fig.at("name").string_value() != "delay_error_ms") continue;
@@ -176,12 +184,10 @@ TEST(Conformance, TheEmulatedCellPassesEveryCheckOfCellSync) {
     }
   }
   EXPECT_TRUE(found_delay);
-  EXPECT_NE(o.err.find("PASS emulator/CellSync.FindsTheDelay/rx90_with_emulator"), std::string::npos)
-      << o.err;
-  EXPECT_NE(o.err.find("residual_max_um"), std::string::npos);
-  EXPECT_NE(o.err.find("7 checks: 7 passed, 0 failed, 0 not verified: PASS"), std::string::npos) << o.err;
+  EXPECT_NE(run.outcome.err.find("PASS emulator/CellSync.FindsTheDelay/rx90_with_emulator"), std::string::npos)
+      << run.outcome.err;
+  EXPECT_NE(run.outcome.err.find("residual_max_um"), std::string::npos);
 }
-
 TEST(Conformance, ListsTheRobotsSensorsProfilesAndChecks) {
   const Outcome o = runRlw({"conformance", "--list"});
   ASSERT_EQ(o.code, 0) << o.err;

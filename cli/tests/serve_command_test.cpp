@@ -1,7 +1,7 @@
 // serve_command_test.cpp — `rlw serve` as a separate process on free loopback ports, stopped by its
 // process id: the whole conformance suite passes against it from this process with the figures of
-// the cell in process, bit for bit (lockstep); SIGTERM brings a moving robot to rest; the command
-// line's refusals; `rlw conformance` with server addresses (docs/protocol.md).
+// the cell in process (the one run of emulator_certificate.hpp), bit for bit (lockstep); SIGTERM
+// brings a moving robot to rest; the command line's refusals; `rlw conformance` with server addresses (docs/protocol.md).
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "rlw/remote/remote_robot.hpp"
-#include "run_rlw.hpp"
+#include "emulator_certificate.hpp"
 
 namespace rlw::cli::test {
 namespace {
@@ -146,6 +146,7 @@ TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProces
   const Outcome remote = runRlw({"conformance", "--robot", server.address(server.robot_port), "--sensor",
                                  server.address(server.sensor_port)});
   ASSERT_EQ(remote.code, 0) << remote.err;
+  ASSERT_EQ(lines(remote.out).size(), 1U);  // the certificate, on standard output without --json
   const google::protobuf::Struct remote_certificate = parseJson(remote.out);
   EXPECT_EQ(remote_certificate.fields().at("verdict").string_value(), "pass");
   EXPECT_EQ(number(remote_certificate.fields().at("not_verified")), 0.0);
@@ -154,9 +155,9 @@ TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProces
   EXPECT_EQ(adapter.at("reported_name").string_value(), "emulator");
   EXPECT_NE(remote.err.find("PASS remote/RobotMotion.EmergencyStopDecelerates/served"), std::string::npos) << remote.err;
 
-  const Outcome local = runRlw({"conformance", "--robot", "emulator", "--sensor", "emulator"});
-  ASSERT_EQ(local.code, 0) << local.err;
-  const std::map<std::string, google::protobuf::Struct> in_process = checksById(parseJson(local.out));
+  const EmulatorCertificate& local = emulatorCertificate();
+  ASSERT_EQ(local.outcome.code, 0) << local.outcome.err;
+  const std::map<std::string, google::protobuf::Struct> in_process = checksById(local.certificate);
   const std::map<std::string, google::protobuf::Struct> over_the_wire = checksById(remote_certificate);
   std::size_t rx90_checks = 0;  // every check of Robot.Motion and Cell.Sync, once for the RX90
   for (const auto& [id, check] : in_process) rx90_checks += id.ends_with("/rx90") || id.ends_with("/rx90_with_emulator");

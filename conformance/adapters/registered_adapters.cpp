@@ -8,9 +8,11 @@
 #include "rlw/conformance/cell_calibration_suite.hpp"
 #include "rlw/conformance/cell_sync_suite.hpp"
 #include "rlw/conformance/cell_tracking_suite.hpp"
+#include "rlw/conformance/emulated_cell_under_test.hpp"
 #include "rlw/conformance/robot_motion_suite.hpp"
 #include "rlw/emulator/emulated_calibration_cell.hpp"
 #include "rlw/emulator/emulated_cell.hpp"
+#include "rlw/emulator/emulated_test_cell.hpp"
 #include "rlw/emulator/tracking_experiment.hpp"
 #include "rlw/tracking/thesis_seam_tracker.hpp"
 
@@ -35,41 +37,15 @@ Result<RobotUnderTest> makeEmulatedCell(const RobotSpec& arm) {
   return robot;
 }
 
-// The truth of the image behind a result index, as the checks want it.
-std::optional<KnownAcquisition> knownAcquisition(EmulatedCell& cell, std::uint64_t index) {
-  const std::optional<AcquisitionTruth> a = cell.latestAcquisition(index);
-  if (!a) return std::nullopt;
-  return KnownAcquisition{a->t_acquisition_ns, a->ideal_features};
-}
-
 // The emulated cell with its emulated sensor over the middle of the first seam of the scene (the
 // standard line seam), under the conditions: the mean delay set through the sensor's fixed
-// latency, the loss through its faults.
+// latency, the loss through its faults (rlw/emulator/emulated_test_cell.hpp).
 Result<CellUnderTest> makeEmulatedSyncCell(const RobotSpec& arm, const CellConditions& conditions) {
   EmulatedCellConfig config = EmulatedCellConfig::defaults();
   config.robot = arm;
-  if (conditions.delay_ms) {
-    if (const Status set = config.sensor.timing.setMeanDelayMs(*conditions.delay_ms); !set) {
-      return Error(ErrorKind::kUnsupported, set.error().message());
-    }
-  }
-  config.sensor.faults.loss_fraction = conditions.loss_fraction;
-  Result<std::unique_ptr<EmulatedCell>> made = EmulatedCell::create(config);
-  if (!made.ok()) return made.error();
-  const std::shared_ptr<EmulatedCell> cell(std::move(*made));
-  const Result<Pose> start = cell->firstSeamMidpoint();
-  if (!start.ok()) return Error(ErrorKind::kInternal, start.error().message());
-  CellUnderTest out;
-  out.robot = &cell->robot();
-  out.sensor = &cell->sensor();
-  out.clock = cell.get();
-  out.sensor_tool = Tool{"sensor", cell->config().T_N_S};
-  out.T_B_S_start = *start;
-  out.truth.delay_ns = cell->config().sensor.timing.meanDelayNs();
-  out.truth.acquisition = [c = cell.get()](std::uint64_t index) { return knownAcquisition(*c, index); };
-  out.truth.results_lost = [c = cell.get()] { return c->sensor().counters().lost; };
-  out.owner = cell;
-  return out;
+  const Result<EmulatedTestCell> cell = EmulatedTestCell::create(config, {conditions.delay_ms, conditions.loss_fraction});
+  if (!cell.ok()) return cell.error();
+  return emulatedCellUnderTest(*cell);
 }
 
 // The emulated cell of the tracking experiments (rlw/emulator/tracking_experiment.hpp): the test seam
@@ -138,6 +114,26 @@ Result<std::unique_ptr<ISeamTracker>> makeThesisTracker(const TrackingCellUnderT
 }
 
 }  // namespace
+
+Result<CellUnderTest> emulatedCellUnderTest(const EmulatedTestCell& cell) {
+  const Result<Pose> start = cell.sensorStart();
+  if (!start.ok()) return Error(ErrorKind::kInternal, start.error().message());
+  CellUnderTest out;
+  out.robot = &cell.cell().robot();
+  out.sensor = &cell.cell().sensor();
+  out.clock = &cell.cell();
+  out.sensor_tool = cell.sensorTool();
+  out.T_B_S_start = *start;
+  out.truth.delay_ns = cell.trueDelayNs();
+  out.truth.acquisition = [cell](std::uint64_t index) -> std::optional<KnownAcquisition> {
+    const std::optional<AcquisitionTruth> a = cell.trueAcquisition(index);
+    if (!a) return std::nullopt;
+    return KnownAcquisition{a->t_acquisition_ns, a->ideal_features};
+  };
+  out.truth.results_lost = [cell] { return static_cast<std::size_t>(cell.trueResultsLost()); };
+  out.owner = cell.shared();
+  return out;
+}
 
 INSTANTIATE_TEST_SUITE_P(emulator, CellCalibration,
                          testing::Values(NamedCalibrationCell{"rx90", "thesis", "emulator",

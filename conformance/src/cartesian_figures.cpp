@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "rlw/experiments/motion_figures.hpp"
+
 namespace rlw::conformance {
 namespace {
 
@@ -82,8 +84,9 @@ CartesianFigures cartesianFigures(const MotionRecord& record, std::span<const Lo
   std::vector<double> w(n, std::nan(""));
   for (std::size_t k = 1; k < n; ++k) {
     if (record.samples[k].cycle != record.samples[k - 1].cycle + 1) continue;
-    v[k] = poses[k].distanceTo(poses[k - 1]) / ts;
-    w[k] = poses[k].angleTo(poses[k - 1]) / ts;
+    const SpeedsOverCycle speeds = speedsOverCycle(poses[k - 1], poses[k], ts);
+    v[k] = speeds.linear_mm_s;
+    w[k] = speeds.angular_rad_s;
     const Segments seg = segmentsBetween(passes, time(k - 1), time(k));
     const double t_s = seconds(0.5 * (time(k - 1) + time(k)));
     linear_speed.add(

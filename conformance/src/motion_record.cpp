@@ -1,12 +1,12 @@
 // motion_record.cpp — the tool pose of a motion record (rlw/conformance/motion_record.hpp).
 #include "rlw/conformance/motion_record.hpp"
 
-#include "rlw/kinematics/dgm.hpp"
+#include "rlw/experiments/motion_figures.hpp"
 
 namespace rlw::conformance {
 
 Pose MotionRecord::toolPose(const JointVector& q) const noexcept {
-  return frame.T_B_F.inverse() * dgm(spec.geometry, q) * tool.T_N_T;
+  return rlw::toolPose(spec.geometry, tool, frame, q);
 }
 
 std::vector<Pose> MotionRecord::desiredToolPoses() const {

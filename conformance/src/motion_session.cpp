@@ -2,26 +2,24 @@
 #include "motion_session.hpp"
 
 #include <algorithm>
-#include <array>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "rlw/conformance/rest_figures.hpp"
-#include "rlw/kinematics/igm.hpp"
 
 namespace rlw::conformance {
 namespace {
 
 constexpr int kCyclesPerTick = 5;
 
-// The configuration the suite's trajectories are placed for (docs/seam.md, standard seams).
-constexpr Configuration kConfiguration{Shoulder::kLefty, Elbow::kAbove, Wrist::kPositive};
-
 }  // namespace
 
 MotionSession::MotionSession(const RobotUnderTest& robot, const RobotInfo& info) noexcept
-    : robot_(robot.robot), clock_(robot.clock), info_(info), work_frame_(robot.work_frame), workspace_(robot.workspace) {}
+    : drive_(*robot.robot, *robot.clock, info.cycle_time_ns, kCyclesPerTick),
+      info_(info),
+      work_frame_(robot.work_frame),
+      workspace_(robot.workspace) {}
 
 Result<MotionSession> MotionSession::open(const RobotUnderTest& robot) {
   if (robot.robot == nullptr || robot.clock == nullptr) {
@@ -67,47 +65,15 @@ Status MotionSession::withinWorkspace(const TestTrajectory& trajectory) const {
   return {};
 }
 
-Status MotionSession::drain(bool keep) {
-  std::array<JointSample, 64> buffer;
-  for (;;) {
-    const Result<std::size_t> n = robot_->drainJointSamples(buffer);
-    if (!n.ok()) return n.error();
-    if (keep)
-      record_.samples.insert(record_.samples.end(), buffer.begin(),
-                             buffer.begin() + static_cast<std::ptrdiff_t>(*n));
-    if (*n < buffer.size()) return {};
-  }
-}
-
-Result<RobotStatus> MotionSession::tick() {
-  next_tick_ns_ = std::max(next_tick_ns_, clock_->now()) + kCyclesPerTick * info_.cycle_time_ns;
-  if (const Status slept = clock_->sleepUntil(next_tick_ns_); !slept.ok()) return slept.error();
-  if (const Status drained = drain(true); !drained.ok()) return drained.error();
-  return robot_->status();
-}
-
-Status MotionSession::restTicks(Nanoseconds limit_ns, RobotStatus& status) {
-  const Nanoseconds deadline = clock_->now() + limit_ns;
-  for (;;) {
-    Result<RobotStatus> s = tick();
-    if (!s.ok()) return s.error();
-    status = *s;
-    if (!status.moving) return {};
-    if (clock_->now() >= deadline) {
-      return Error::format(ErrorKind::kTimeout, "still moving {:.1f} s after the motion began",
-                           nsToSeconds(limit_ns));
-    }
-  }
-}
+Result<RobotStatus> MotionSession::tick() { return drive_.tick(&record_.samples); }
 
 Result<RobotStatus> MotionSession::waitForRest(Nanoseconds limit_ns) {
-  RobotStatus status;
-  if (const Status rested = restTicks(limit_ns, status); !rested.ok()) return rested.error();
-  const Nanoseconds settled = clock_->now() + kSettleNs;
-  while (clock_->now() < settled) {
-    Result<RobotStatus> s = tick();
-    if (!s.ok()) return s.error();
-    status = *s;
+  Result<RobotStatus> status = drive_.untilRest(limit_ns, &record_.samples);
+  if (!status.ok()) return status;
+  const Nanoseconds settled = drive_.clock().now() + kSettleNs;
+  while (drive_.clock().now() < settled) {
+    status = tick();
+    if (!status.ok()) return status;
   }
   return status;
 }
@@ -115,31 +81,16 @@ Result<RobotStatus> MotionSession::waitForRest(Nanoseconds limit_ns) {
 Status MotionSession::moveToStart(const TestTrajectory& unplaced) {
   if (const Status inside = withinWorkspace(unplaced); !inside.ok()) return inside;
   const TestTrajectory trajectory = place(unplaced);
-  if (const Status powered = robot_->enablePower(); !powered.ok()) return powered;
-  const Result<JointVector> here = robot_->here();
-  if (!here.ok()) return here.error();
   const Pose T_B_N = trajectory.frame.T_B_F * trajectory.T_F_T_start * trajectory.tool.T_N_T.inverse();
-  const Result<JointVector> q_start = igm(info_.spec, T_B_N, kConfiguration, *here);
-  if (!q_start.ok()) {
-    return Error::format(q_start.error().kind(),
-                         "the start of the {} trajectory does not suit this robot: {}", trajectory.name,
-                         q_start.error().message());
-  }
-  if (const Status moved = robot_->moveJ(*q_start, JointMotion{0.5, 0.5}); !moved.ok()) return moved;
-  RobotStatus status;
-  if (const Status rested = restTicks(30'000'000'000, status); !rested.ok()) return rested;
-  if (status.last_stop != StopReason::kCompleted || status.last_error) {
-    return Error::format(ErrorKind::kInternal,
-                         "the joint move to the start of the {} trajectory ended with {}{}", trajectory.name,
-                         toString(status.last_stop),
-                         status.last_error ? ": " + status.last_error->describe() : std::string());
-  }
-  return drain(false);
+  return drive_.moveToRest(info_.spec, T_B_N, 30'000'000'000,
+                           fmt::format("the start of the {} trajectory", trajectory.name));
 }
 
 Status MotionSession::beginRecord(const TestTrajectory& unplaced) {
   const TestTrajectory trajectory = place(unplaced);
-  if (const Status drained = drain(false); !drained.ok()) return drained;
+  if (const Result<std::size_t> drained = drainJointStream(drive_.robot(), nullptr); !drained.ok()) {
+    return drained.error();
+  }
   record_ = MotionRecord{};
   record_.motion = trajectory.name;
   record_.spec = info_.spec;
@@ -148,8 +99,8 @@ Status MotionSession::beginRecord(const TestTrajectory& unplaced) {
   record_.tool = trajectory.tool;
   record_.frame = trajectory.frame;
   record_.T_F_T_start = trajectory.T_F_T_start;
-  record_.t_start_ns = clock_->now();
-  next_tick_ns_ = record_.t_start_ns;
+  drive_.restartTicks();
+  record_.t_start_ns = drive_.clock().now();
   return {};
 }
 
@@ -157,7 +108,7 @@ Status MotionSession::start(const TestTrajectory& trajectory, std::size_t count)
   if (const Status begun = beginRecord(trajectory); !begun.ok()) return begun;
   const std::span<const PathPoint> points(trajectory.points.data(),
                                           std::min(count, trajectory.points.size()));
-  if (const Status started = robot_->startTrajectory(trajectory.tool, place(trajectory).frame, points);
+  if (const Status started = drive_.robot().startTrajectory(trajectory.tool, place(trajectory).frame, points);
       !started.ok()) {
     return started;
   }
@@ -166,7 +117,7 @@ Status MotionSession::start(const TestTrajectory& trajectory, std::size_t count)
 }
 
 Status MotionSession::append(std::span<const PathPoint> points) {
-  if (const Status appended = robot_->appendTrajectory(points); !appended.ok()) return appended;
+  if (const Status appended = drive_.robot().appendTrajectory(points); !appended.ok()) return appended;
   record_.points.insert(record_.points.end(), points.begin(), points.end());
   return {};
 }

@@ -1,7 +1,8 @@
 // motion_session.hpp — MotionSession: how the Robot.Motion checks drive a robot under test through
-// the interfaces only (thesis 6.3): power, a joint move to a trajectory's start, the trajectory
-// started and appended to, time passing on the controller's clock in ticks of 5 cycles, the joint
-// stream drained every tick into a MotionRecord.
+// the interfaces only (thesis 6.3), with the SDK's RobotDrive (rlw/experiments/robot_drive.hpp):
+// power, a joint move to a trajectory's start, the trajectory started and appended to, time passing
+// on the controller's clock in ticks of 5 cycles, the joint stream drained every tick into a
+// MotionRecord.
 #pragma once
 
 #include <cstddef>
@@ -12,6 +13,7 @@
 #include "rlw/conformance/robot_under_test.hpp"
 #include "rlw/conformance/test_trajectory.hpp"
 #include "rlw/core/result.hpp"
+#include "rlw/experiments/robot_drive.hpp"
 #include "rlw/interfaces/robot_info.hpp"
 
 namespace rlw::conformance {
@@ -22,8 +24,8 @@ class MotionSession {
   static Result<MotionSession> open(const RobotUnderTest& robot);
 
   const RobotInfo& info() const noexcept { return info_; }
-  IRobot& robot() noexcept { return *robot_; }
-  IClock& clock() noexcept { return *clock_; }
+  IRobot& robot() noexcept { return drive_.robot(); }
+  IClock& clock() noexcept { return drive_.clock(); }
 
   /// The trajectory in the robot's work frame (RobotUnderTest::work_frame): its frame moved from
   /// conformanceFrame(spec) onto the work frame, the path in it unchanged. moveToStart, beginRecord
@@ -49,21 +51,17 @@ class MotionSession {
   /// after `limit_ns` of controller time.
   Result<RobotStatus> waitForRest(Nanoseconds limit_ns = 30'000'000'000);
   /// Controller time since the start command.
-  Nanoseconds sinceStart() { return clock_->now() - record_.t_start_ns; }
+  Nanoseconds sinceStart() { return drive_.clock().now() - record_.t_start_ns; }
 
   const MotionRecord& record() const noexcept { return record_; }
 
  private:
   MotionSession(const RobotUnderTest& robot, const RobotInfo& info) noexcept;
-  Status drain(bool keep);
-  Status restTicks(Nanoseconds limit_ns, RobotStatus& status);
 
-  IRobot* robot_;
-  IClock* clock_;
+  RobotDrive drive_;
   RobotInfo info_;
   std::optional<Frame> work_frame_;
   std::optional<Workspace> workspace_;
-  Nanoseconds next_tick_ns_ = 0;
   MotionRecord record_;
 };
 

@@ -5,10 +5,12 @@
 
 #include <fmt/format.h>
 
+#include "rlw/experiments/robot_drive.hpp"
+
 namespace rlw::conformance {
 namespace {
 
-constexpr Nanoseconds kPollNs = 20'000'000;  // how often the move to the start is watched
+constexpr int kCyclesPerPoll = 5;  // how often the move to the start is watched: 20 ms at 4 ms
 constexpr Nanoseconds kMoveLimitNs = 30'000'000'000;
 constexpr Nanoseconds kRestNs = 250'000'000;  // at rest over the seam before the experiment
 
@@ -16,8 +18,8 @@ Error within(std::string_view what, const Error& error) {
   return Error::format(error.kind(), "{}: {}", what, error.message());
 }
 
-// ToolMovej to the start, then rest there.
-Status moveToStart(const CellUnderTest& cell) {
+// ToolMovej to the start, then rest there (the SDK's RobotDrive watches the move).
+Status moveToStart(const CellUnderTest& cell, Nanoseconds cycle_ns) {
   constexpr std::string_view kWhat = "moving the sensor over the seam";
   if (const Status powered = cell.robot->enablePower(); !powered) return within(kWhat, powered.error());
   if (const Status moved =
@@ -25,23 +27,11 @@ Status moveToStart(const CellUnderTest& cell) {
       !moved) {
     return within(kWhat, moved.error());
   }
-  const Nanoseconds deadline = cell.clock->now() + kMoveLimitNs;
-  for (;;) {
-    if (const Status slept = cell.clock->sleepFor(kPollNs); !slept) return within(kWhat, slept.error());
-    const Result<RobotStatus> status = cell.robot->status();
-    if (!status.ok()) return within(kWhat, status.error());
-    if (!status->moving) {
-      if (status->last_stop != StopReason::kCompleted || status->last_error) {
-        return Error::format(ErrorKind::kInternal, "{}: the joint move ended with {}{}", kWhat,
-                             toString(status->last_stop),
-                             status->last_error ? ": " + status->last_error->describe() : std::string());
-      }
-      break;
-    }
-    if (cell.clock->now() >= deadline) {
-      return Error::format(ErrorKind::kTimeout, "{}: still moving after {:.0f} s", kWhat,
-                           nsToSeconds(kMoveLimitNs));
-    }
+  RobotDrive drive(*cell.robot, *cell.clock, cycle_ns, kCyclesPerPoll);
+  const Result<RobotStatus> rest = drive.untilRest(kMoveLimitNs, nullptr);
+  if (!rest.ok()) return within(kWhat, rest.error());
+  if (const Status completed = completedAtRest(*rest, fmt::format("{}: the joint move", kWhat)); !completed) {
+    return completed;
   }
   if (const Status slept = cell.clock->sleepFor(kRestNs); !slept) return within(kWhat, slept.error());
   return {};
@@ -75,7 +65,7 @@ Result<SyncRun> runSync(const CellUnderTest& cell, const SineExperimentSettings&
   const Result<SensorInfo> sensor = cell.sensor->info();
   if (!sensor.ok()) return within("ISensor::info", sensor.error());
   run.sensor = *sensor;
-  if (const Status moved = moveToStart(cell); !moved) return moved.error();
+  if (const Status moved = moveToStart(cell, run.robot.cycle_time_ns); !moved) return moved.error();
   Result<SineExperimentRecord> record =
       runSineExperiment(*cell.robot, *cell.sensor, *cell.clock, cell.sensor_tool, settings);
   if (!record.ok()) return within(fmt::format("the sine experiment ({})", run.name), record.error());

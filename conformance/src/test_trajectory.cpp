@@ -8,6 +8,7 @@
 
 #include "rlw/core/random.hpp"
 #include "rlw/core/units.hpp"
+#include "rlw/experiments/motion_experiment.hpp"
 #include "rlw/job/reference_tools.hpp"
 #include "rlw/motion/motion_experiments.hpp"
 #include "rlw/seam/standard_seam.hpp"
@@ -41,21 +42,25 @@ Frame conformanceFrame(const RobotSpec& spec) {
 
 namespace {
 
-// One of the thesis' experiments (rlw/motion/motion_experiments.hpp) in the conformance frame.
-TestTrajectory experiment(const RobotSpec& spec, const MotionExperimentPath& path) {
-  TestTrajectory t = begin(spec, std::string(path.name));
-  t.frame.T_B_F = t.frame.T_B_F * path.T_H_F;
-  t.T_F_T_start = path.T_F_T_start;
-  t.points = path.points;
-  t.geometry = path.geometry;
+// One of the thesis' experiments (rlw/experiments/motion_experiment.hpp) placed in the conformance
+// frame: its tool, its frame F = H · T_H_F, L1 as the start and L2 … Ln as the points.
+TestTrajectory experiment(const RobotSpec& spec, MotionExperimentKind kind) {
+  const MotionExperiment e = MotionExperiment::make(kind, conformanceFrame(spec));
+  TestTrajectory t;
+  t.name = std::string(toString(kind));
+  t.tool = e.tool;
+  t.frame = e.frame;
+  t.T_F_T_start = e.locations.front().T_F_T;
+  t.points.assign(e.locations.begin() + 1, e.locations.end());
+  t.geometry = e.geometry;
   return t;
 }
 
 }  // namespace
 
-TestTrajectory lineTrajectory(const RobotSpec& spec) { return experiment(spec, lineExperimentPath()); }
+TestTrajectory lineTrajectory(const RobotSpec& spec) { return experiment(spec, MotionExperimentKind::kLine); }
 
-TestTrajectory cornerTrajectory(const RobotSpec& spec) { return experiment(spec, cornerExperimentPath()); }
+TestTrajectory cornerTrajectory(const RobotSpec& spec) { return experiment(spec, MotionExperimentKind::kCorner); }
 
 TestTrajectory randomSmoothTrajectory(const RobotSpec& spec, std::uint64_t seed, std::size_t locations) {
   TestTrajectory t = begin(spec, fmt::format("random-{}", seed));

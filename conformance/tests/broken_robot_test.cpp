@@ -3,8 +3,10 @@
 // threshold or the problem named; without the emergency-stop hook that check is skipped; a failed
 // figure fails the googletest test that reports it, and the run and certificate it is part of.
 #include <algorithm>
+#include <cstdlib>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest-spi.h>
@@ -239,9 +241,24 @@ Result<RobotUnderTest> makeFaultyEmulator() {
 
 TEST(Runner, AFailingCheckFailsTheRunAndSaysWhy) {
   g_faulty_ignores_appends = true;
+  // As in a sharded CI job: the runner still runs every check (a certificate is never a share).
+  const char* const shards = std::getenv("GTEST_TOTAL_SHARDS");
+  const char* const index = std::getenv("GTEST_SHARD_INDEX");
+  const std::string saved_shards = shards ? shards : "";
+  const std::string saved_index = index ? index : "";
+  setenv("GTEST_TOTAL_SHARDS", "3", 1);
+  setenv("GTEST_SHARD_INDEX", "2", 1);
   const Result<ConformanceReport> report = runConformance({{"faulty"}, {"Robot.Motion"}});
+  for (const auto& [name, value] : {std::pair{"GTEST_TOTAL_SHARDS", saved_shards}, std::pair{"GTEST_SHARD_INDEX", saved_index}}) {
+    if (value.empty()) {
+      unsetenv(name);
+    } else {
+      setenv(name, value.c_str(), 1);
+    }
+  }
   g_faulty_ignores_appends = false;
   ASSERT_TRUE(report.ok()) << report.error().describe();
+  ASSERT_EQ(report->checks.size(), 13U);  // every check of Robot.Motion, not a third of them
   EXPECT_FALSE(report->passed());
   // A robot that accepts every append and does nothing with it fails each check that appends:
   // during motion and while streaming (the locations are missed), and after a stop and without

@@ -384,7 +384,10 @@ TEST(BrokenCell, ASensorThatWillNotStartLeavesTheTriggersOff) {
 
 // ---- the runner --------------------------------------------------------------------------------
 
-TEST(Runner, RunsTheCellProfileForARobotWithASensor) {
+// The emulator's Cell.Sync through the runner — its ids, robot, sensor and verdicts — is run once per
+// build, in rlw_tool_tests (Conformance.TheEmulatedCellPassesEveryCheckOfCellSync); the runner's
+// certificate as a whole in a sharded job: Runner.AFailingCheckFailsTheRunAndSaysWhy.
+TEST(Runner, RegistersTheCellProfileForARobotWithASensor) {
   EXPECT_EQ(registeredSensors(), (std::vector<std::string>{"emulator"}));
   const Result<Profile> profile = findProfile("Cell.Sync");
   ASSERT_TRUE(profile.ok());
@@ -393,38 +396,6 @@ TEST(Runner, RunsTheCellProfileForARobotWithASensor) {
             (std::vector<std::string>{"FindsTheDelay", "SynchronisedResidual", "FindsAnotherDelay",
                                       "LostResultsNotMispaired", "DelayRepeatable", "ResultsAccountedFor",
                                       "FreeRunningIsWorse"}));
-  RunOptions options{{"emulator"}, {"Cell.Sync"}};
-  options.sensors = {"emulator"};
-  // As in a sharded CI job: the runner still runs every check (a certificate is never a share).
-  const char* const shards = std::getenv("GTEST_TOTAL_SHARDS");
-  const char* const index = std::getenv("GTEST_SHARD_INDEX");
-  const std::string saved_shards = shards ? shards : "";
-  const std::string saved_index = index ? index : "";
-  setenv("GTEST_TOTAL_SHARDS", "3", 1);
-  setenv("GTEST_SHARD_INDEX", "2", 1);
-  const Result<ConformanceReport> report = runConformance(options);
-  for (const auto& [name, value] : {std::pair{"GTEST_TOTAL_SHARDS", saved_shards}, std::pair{"GTEST_SHARD_INDEX", saved_index}}) {
-    if (value.empty()) {
-      unsetenv(name);
-    } else {
-      setenv(name, value.c_str(), 1);
-    }
-  }
-  ASSERT_TRUE(report.ok()) << report.error().describe();
-  EXPECT_TRUE(report->passed());
-  ASSERT_EQ(report->checks.size(), 7U);
-  for (const CheckReport& c : report->checks) {
-    EXPECT_EQ(c.verdict, Verdict::kPass) << c.id << ": " << testing::PrintToString(c.messages);
-    EXPECT_EQ(c.profile, "Cell.Sync");
-    EXPECT_EQ(c.robot, "rx90");
-    EXPECT_EQ(c.sensor, "emulator");
-    EXPECT_EQ(c.id, "emulator/CellSync." + c.name + "/rx90_with_emulator");
-  }
-  ASSERT_EQ(report->sensors.size(), 1U);
-  EXPECT_EQ(report->sensors.front().name, "emulator");
-  EXPECT_EQ(report->sensors.front().reported_name, "emulator");
-  ASSERT_EQ(report->adapters.size(), 1U);
-  EXPECT_EQ(report->adapters.front().robot, "rx90");
 }
 
 TEST(Runner, RefusesACellProfileWithoutASensorAndUnknownCells) {

@@ -4,7 +4,7 @@
 
 #include "cell_test_support.hpp"
 #include "fake_wall_clock.hpp"
-#include "rlw/emulator/motion_experiment.hpp"
+#include "rlw/experiments/motion_experiment.hpp"
 
 namespace rlw::test {
 namespace {

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "cell_test_support.hpp"
-#include "rlw/emulator/motion_experiment.hpp"
+#include "rlw/experiments/motion_experiment.hpp"
 #include "rlw/kinematics/dgm.hpp"
 #include "rlw/kinematics/igm.hpp"
 

@@ -11,7 +11,7 @@
 
 #include "allocation_counter.hpp"
 #include "cell_test_support.hpp"
-#include "rlw/emulator/motion_experiment.hpp"
+#include "rlw/experiments/motion_experiment.hpp"
 #include "rlw/kinematics/dgm.hpp"
 
 namespace rlw::test {

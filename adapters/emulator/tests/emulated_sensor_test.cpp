@@ -15,7 +15,7 @@
 
 #include "allocation_counter.hpp"
 #include "cell_test_support.hpp"
-#include "rlw/emulator/motion_experiment.hpp"
+#include "rlw/experiments/motion_experiment.hpp"
 #include "rlw/sensor/laser_line_sensor_model.hpp"
 #include "sensor_test_support.hpp"
 

@@ -10,8 +10,8 @@
 
 #include "cell_test_support.hpp"
 #include "rlw/emulator/joint_controller.hpp"
-#include "rlw/emulator/motion_experiment.hpp"
-#include "rlw/emulator/motion_figures.hpp"
+#include "rlw/experiments/motion_experiment.hpp"
+#include "rlw/experiments/motion_figures.hpp"
 #include "rlw/kinematics/dgm.hpp"
 
 namespace rlw::test {

@@ -2,12 +2,13 @@
 // motion keeps the motion descriptor's bounds and behaves as figures 6.6 and 6.9 show, and the
 // joint controller tracks it as figure 6.10 measured: better than 0.05 mm at constant velocity,
 // a few tenths of a millimetre at most while accelerating.
-#include "rlw/emulator/motion_experiment.hpp"
+#include "rlw/experiments/motion_experiment.hpp"
 
 #include <gtest/gtest.h>
 
 #include "cell_test_support.hpp"
-#include "rlw/emulator/motion_figures.hpp"
+#include "rlw/experiments/motion_figures.hpp"
+#include "rlw/experiments/robot_drive.hpp"
 
 namespace rlw::test {
 namespace {
@@ -122,6 +123,35 @@ TEST(MotionExperiment, TheRunStartsAtRestOnTheFirstLocation) {
   for (std::size_t k = 1; k < m.run.samples.size(); ++k) {
     ASSERT_EQ(m.run.samples[k].cycle, m.run.samples[k - 1].cycle + 1);
   }
+}
+
+// The drive loop's refusals: no tick without a cycle time, a timeout while the robot still moves,
+// a start the arm cannot reach named with its reason — and nothing moved by the refused start.
+TEST(RobotDrive, RefusesNoTimeTimesOutAndNamesAStartOutOfReach) {
+  auto cell = makeCell();
+  RobotDrive timeless(cell->robot(), *cell, 0, 5);
+  EXPECT_EQ(timeless.tick(nullptr).error().kind(), ErrorKind::kInvalidArgument);
+
+  RobotDrive drive(cell->robot(), *cell, 4'000'000, 5);
+  const JointVector q0 = *cell->robot().here();
+  const Result<RobotStatus> moving = [&] {
+    EXPECT_TRUE(cell->robot().enablePower().ok());
+    JointVector far = q0;
+    far[0] += 1.0;
+    EXPECT_TRUE(cell->robot().moveJ(far, JointMotion{}).ok());
+    return drive.untilRest(40'000'000, nullptr);  // 40 ms: a 1 rad joint move takes longer
+  }();
+  ASSERT_FALSE(moving.ok());
+  EXPECT_EQ(moving.error().kind(), ErrorKind::kTimeout);
+  ASSERT_TRUE(drive.untilRest(60'000'000'000, nullptr).ok());
+
+  const JointVector q_rest = *cell->robot().here();
+  const Status unreachable = drive.moveToRest(RobotSpec::rx90(), Pose::translation(5000.0, 0.0, 0.0), 60'000'000'000,
+                                              "the far start");
+  ASSERT_FALSE(unreachable.ok());
+  EXPECT_EQ(unreachable.error().message().rfind("the far start does not suit this robot: ", 0), 0U)
+      << unreachable.error().message();
+  EXPECT_EQ(*cell->robot().here(), q_rest);
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "cell_test_support.hpp"
-#include "rlw/emulator/motion_experiment.hpp"
-#include "rlw/emulator/motion_figures.hpp"
+#include "rlw/experiments/motion_experiment.hpp"
+#include "rlw/experiments/motion_figures.hpp"
 #include "rlw/kinematics/igm.hpp"
 
 namespace rlw::test {

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "remote_test_support.hpp"
-#include "rlw/emulator/motion_experiment.hpp"
+#include "rlw/experiments/motion_experiment.hpp"
 #include "rlw/remote/remote_clock.hpp"
 #include "rlw/remote/remote_laser.hpp"
 #include "rlw/remote/remote_robot.hpp"

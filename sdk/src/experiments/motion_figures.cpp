@@ -1,6 +1,6 @@
 // motion_figures.cpp — desired tool motion and tracking error from a joint stream
-// (rlw/emulator/motion_figures.hpp).
-#include "rlw/emulator/motion_figures.hpp"
+// (rlw/experiments/motion_figures.hpp).
+#include "rlw/experiments/motion_figures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,11 +16,19 @@ constexpr double kMovingSpeedMmS = 1.0;
 
 }  // namespace
 
+Pose toolPose(const RobotGeometry& geometry, const Tool& tool, const Frame& frame, const JointVector& q) noexcept {
+  return frame.T_B_F.inverse() * dgm(geometry, q) * tool.T_N_T;
+}
+
+SpeedsOverCycle speedsOverCycle(const Pose& T_F_T_from, const Pose& T_F_T_to, double dt_s) noexcept {
+  return {T_F_T_to.distanceTo(T_F_T_from) / dt_s, T_F_T_to.angleTo(T_F_T_from) / dt_s};
+}
+
 ToolMotion toolMotion(const RobotGeometry& geometry, const Tool& tool, const Frame& frame,
                       const JointSample& sample) noexcept {
   ToolMotion m;
   const Pose T_B_N = dgm(geometry, sample.q_desired_rad);
-  m.T_F_T = frame.T_B_F.inverse() * T_B_N * tool.T_N_T;
+  m.T_F_T = toolPose(geometry, tool, frame, sample.q_desired_rad);
   const Jacobian jac = geometricJacobian(geometry, sample.q_desired_rad, tool.T_N_T);
   const Eigen::Matrix<double, 6, 1> twist = jac * sample.qd_desired_rad_s;
   m.linear_velocity_mm_s = twist.head<3>();

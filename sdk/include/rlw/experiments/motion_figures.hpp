@@ -1,12 +1,21 @@
-// rlw/emulator/motion_figures.hpp — the figures by which thesis 6.4.4 judges the setpoint
+// rlw/experiments/motion_figures.hpp — the figures by which thesis 6.4.4 judges the setpoint
 // generator and the joint controller, computed from a robot's joint stream alone (so that they
 // can be measured on any IRobot): the desired tool motion of every sample (figures 6.6, 6.9) and
-// the tracking error of the flange (figure 6.10).
+// the tracking error of the flange (figure 6.10). The one definition of the tool's pose and speeds
+// from a joint stream, for the emulator's tests, `rlw sim motion` and the conformance suite's
+// figures (rlw/conformance/motion_record.hpp, cartesian_figures.hpp).
 //
 // Definitions, for the samples k = 0 … K of a run, cycle T_s:
-//   desired tool pose     T_F_T,k = T_B_F⁻¹ · DGM(q_d,k) · T_N_T (nominal model)
+//   tool pose             T_F_T(q) = T_B_F⁻¹ · DGM(q) · T_N_T (nominal model, eq. 3.32); the
+//                         desired tool pose of a sample is T_F_T(q_d,k)
 //   desired tool speeds   v_k = |J_v(q_d,k) q̇_d,k| (mm/s), ω_k = |J_ω(q_d,k) q̇_d,k| (rad/s), J the
-//                         geometric Jacobian of the tool frame
+//                         geometric Jacobian of the tool frame: the speeds the robot commands at
+//                         sample k, from its desired joint velocities
+//   speeds over a cycle   |p_k − p_k−1| / T_s and ∠(R_k−1, R_k) / T_s of the desired tool poses:
+//                         the same speeds from the desired positions alone, as the conformance
+//                         suite measures a robot whose reported velocities are themselves under test
+//                         (its check JointPositionsMatchVelocities); they differ from v_k, ω_k by
+//                         the change of speed within the cycle
 //   accelerations         |v_k − v_k−1| / T_s and |ω_k − ω_k−1| / T_s: the rate of change of the
 //                         speeds, which the motion descriptor bounds (centripetal terms are not)
 //   tracking error        e_k = |p_N(q_d,k) − p_N(q_m,k)|: the distance between the flange origins
@@ -26,6 +35,7 @@
 #include "rlw/core/units.hpp"
 #include "rlw/geometry/pose.hpp"
 #include "rlw/interfaces/joint_sample.hpp"
+#include "rlw/kinematics/joint_vector.hpp"
 #include "rlw/kinematics/robot_spec.hpp"
 #include "rlw/motion/frame.hpp"
 #include "rlw/motion/tool.hpp"
@@ -36,6 +46,16 @@ inline constexpr double kSteadyLinearAccelerationMmS2 = 10.0;
 inline constexpr double kSteadyAngularAccelerationRadS2 = degToRad(6.0);
 inline constexpr Nanoseconds kSteadyWindowNs = 48'000'000;
 inline constexpr double kTurningRadS = degToRad(1.0);
+
+/// T_F_T(q) = T_B_F⁻¹ · DGM(q) · T_N_T.
+Pose toolPose(const RobotGeometry& geometry, const Tool& tool, const Frame& frame, const JointVector& q) noexcept;
+
+/// The mean speeds of the tool between two poses a time apart.
+struct SpeedsOverCycle {
+  double linear_mm_s = 0.0;
+  double angular_rad_s = 0.0;
+};
+SpeedsOverCycle speedsOverCycle(const Pose& T_F_T_from, const Pose& T_F_T_to, double dt_s) noexcept;
 
 /// The desired motion of the tool at one sample, and the flange's tracking error there.
 struct ToolMotion {
