@@ -59,6 +59,10 @@ add_subdirectory(sdk)
 if(RLW_BUILD_EMULATOR)
   add_subdirectory(adapters/emulator)
 endif()
+# The emulator links rlw::falldorf (its sensor is the sensor-PC runtime); the adapters' tests join
+# rlw_emulator_tests.
+add_subdirectory(adapters/staubli_cs8)
+add_subdirectory(adapters/falldorf)
 add_subdirectory(conformance)
 if(RLW_BUILD_TOOLS)
   add_subdirectory(cli)

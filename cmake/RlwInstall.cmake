@@ -1,7 +1,7 @@
 # RlwInstall.cmake — the installed SDK (docs/integrator-guide.md): `cmake --install` puts the public
 # headers, the libraries, the `rlw` tool and the protobuf schemas under the prefix, with a CMake
 # package so that `find_package(rlw CONFIG REQUIRED)` gives rlw::sdk, rlw::remote, rlw::emulator,
-# rlw::conformance and rlw::conformance_remote; CPack makes the Debian package rlw-dev of it.
+# rlw::conformance, rlw::conformance_remote, rlw::staubli_cs8 and rlw::falldorf; CPack makes the Debian package rlw-dev of it.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -9,7 +9,8 @@ set(RLW_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/rlw CACHE STRING "Where t
 
 # Exported names: rlw::<EXPORT_NAME>, the same names as inside this build.
 set(_rlw_exported rlw_proto rlw_sdk rlw_protocol_proto rlw_remote rlw_conformance_proto rlw_conformance_archive
-                  rlw_conformance rlw_conformance_remote_archive rlw_conformance_remote)
+                  rlw_conformance rlw_conformance_remote_archive rlw_conformance_remote
+                  rlw_staubli_cs8_proto rlw_staubli_cs8 rlw_falldorf)
 if(RLW_BUILD_EMULATOR)
   list(APPEND _rlw_exported rlw_emulator)
 endif()
@@ -26,7 +27,8 @@ install(EXPORT rlwTargets NAMESPACE rlw:: DESTINATION ${RLW_INSTALL_CMAKEDIR} CO
 
 # Public headers: one folder per area; the emulator's and the conformance suite's beside them.
 set(_rlw_header_dirs ${PROJECT_SOURCE_DIR}/sdk/include/ ${PROJECT_SOURCE_DIR}/conformance/include/
-                     ${PROJECT_SOURCE_DIR}/conformance/remote/include/)
+                     ${PROJECT_SOURCE_DIR}/conformance/remote/include/
+                     ${PROJECT_SOURCE_DIR}/adapters/staubli_cs8/include/ ${PROJECT_SOURCE_DIR}/adapters/falldorf/include/)
 if(RLW_BUILD_EMULATOR)
   list(APPEND _rlw_header_dirs ${PROJECT_SOURCE_DIR}/adapters/emulator/include/)
 endif()
@@ -35,6 +37,7 @@ install(DIRECTORY ${_rlw_header_dirs} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} CO
 
 # The schemas: the wire protocol, the SDK's file formats and the certificate, for other languages.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/sdk/proto/rlw ${PROJECT_SOURCE_DIR}/conformance/proto/rlw
+                  ${PROJECT_SOURCE_DIR}/adapters/staubli_cs8/proto/rlw
   DESTINATION ${CMAKE_INSTALL_DATADIR}/rlw/proto COMPONENT dev FILES_MATCHING PATTERN "*.proto")
 
 if(RLW_BUILD_TOOLS)

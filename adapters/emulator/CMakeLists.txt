@@ -1,5 +1,6 @@
-# adapters/emulator — the deterministic emulated cell (rlw::emulator): robot, laser and their
-# simulated clock, the reference every adapter is measured against (docs/emulator.md).
+# adapters/emulator — the deterministic emulated cell (rlw::emulator): robot (the SDK's controller
+# runtime over the emulated joint level), sensor (the Falldorf sensor-PC runtime over the emulated
+# image processing), laser and their simulated clock, the reference every adapter is measured against (docs/emulator.md).
 file(GLOB RLW_EMULATOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB RLW_EMULATOR_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/rlw/emulator/*.hpp)
 
@@ -9,7 +10,7 @@ target_include_directories(rlw_emulator PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_definitions(rlw_emulator PRIVATE RLW_EMULATOR_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rlw_emulator PUBLIC rlw::sdk PRIVATE $<BUILD_INTERFACE:rlw_compile_options>)
+target_link_libraries(rlw_emulator PUBLIC rlw::sdk rlw::falldorf PRIVATE $<BUILD_INTERFACE:rlw_compile_options>)
 
 if(RLW_BUILD_TESTS)
   # One test binary for the emulated cell (the machine has 2 cores: few binaries, short runs).

@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <utility>
 
-#include "rlw/kinematics/first_order_igm_correction.hpp"
-
 namespace rlw {
 namespace {
 
@@ -18,33 +16,21 @@ constexpr Nanoseconds kLongestSleepNs = 3'600'000'000'000;
 Result<std::unique_ptr<EmulatedCell>> EmulatedCell::create(const EmulatedCellConfig& config,
                                                            WallClock& wall) {
   if (Status valid = config.validate(); !valid.ok()) return valid.error();
-  // With the IGM correction the generator works in the nominal model's joints: it starts where it
-  // must believe the arm at q_initial to be.
-  JointVector q_generator = config.q_initial_rad;
-  if (config.identified_model) {
-    const Result<FirstOrderIgmCorrection> correction =
-        FirstOrderIgmCorrection::create(config.robot, *config.identified_model);
-    if (!correction.ok()) return correction.error();
-    const Result<JointVector> q = correction->uncorrect(config.q_initial_rad);
-    if (!q.ok()) return q.error();
-    q_generator = *q;
-  }
-  Result<std::unique_ptr<MotionController>> motion =
-      MotionController::create(config.robot, config.motion, q_generator);
-  if (!motion.ok()) return motion.error();
   const Result<SimulatedClock> clock =
       SimulatedClock::create(config.motion.cycle_ns, config.time_scale, wall);
   if (!clock.ok()) return clock.error();
-  return std::unique_ptr<EmulatedCell>(new EmulatedCell(config, *clock, std::move(*motion)));
+  std::unique_ptr<EmulatedCell> cell(new EmulatedCell(config, *clock));
+  Result<std::unique_ptr<EmulatedRobot>> robot = EmulatedRobot::create(*cell, config);
+  if (!robot.ok()) return robot.error();
+  cell->robot_ = std::move(*robot);
+  return cell;
 }
 
-EmulatedCell::EmulatedCell(const EmulatedCellConfig& config, const SimulatedClock& clock,
-                           std::unique_ptr<MotionController> motion)
+EmulatedCell::EmulatedCell(const EmulatedCellConfig& config, const SimulatedClock& clock)
     : config_(config),
       actual_(ActualRobotModel::generate(config.robot.geometry, config.actual_model, config.actual_model_seed,
                                          config.actual_model_magnitudes)),
       clock_(clock),
-      robot_(new EmulatedRobot(*this, config, std::move(motion))),
       laser_(new EmulatedLaser(*this, config.door_closed, config.weld_record_capacity)),
       sensor_(new EmulatedSensor(*this, config, actual_)),
       door_closed_(config.door_closed) {}
@@ -58,15 +44,17 @@ void EmulatedCell::catchUp() noexcept {
 void EmulatedCell::step() noexcept {
   const Nanoseconds t_start_ns = clock_.now();
   const Nanoseconds t_end_ns = t_start_ns + clock_.cycleNs();
-  const EmulatedSensor::LinkState at_start{robot_->linkJoints(), robot_->linkVelocities()};
-  const Setpoint setpoint = robot_->step(t_end_ns);
+  const EmulatedJointPort& arm = robot_->jointPort();
+  const EmulatedSensor::LinkState at_start{arm.linkJoints(), arm.linkVelocities()};
+  robot_->step(t_end_ns);
   clock_.advance();
-  laser_->applyEquipment(setpoint.equipment, setpoint.moving);
+  // The controller's process outputs are wired to the laser controller.
+  laser_->applyEquipment(arm.processOutputs().equipment, arm.processOutputs().arm_moving);
   if (laser_->firing()) {
-    const Pose T_B_L = actual_.dgm(robot_->linkJoints()) * config_.T_N_L;
+    const Pose T_B_L = actual_.dgm(arm.linkJoints()) * config_.T_N_L;
     laser_->record(t_end_ns, T_B_L.position(), -T_B_L.transformVector(Eigen::Vector3d::UnitZ()));
   }
-  const EmulatedSensor::LinkState at_end{robot_->linkJoints(), robot_->linkVelocities()};
+  const EmulatedSensor::LinkState at_end{arm.linkJoints(), arm.linkVelocities()};
   sensor_->step(t_start_ns, t_end_ns, at_start, at_end, robot_->cycleTriggers());
 }
 
@@ -92,14 +80,14 @@ Status EmulatedCell::sleepUntil(Nanoseconds t_ns) {
 void EmulatedCell::pressEmergencyStop() {
   catchUp();
   emergency_stop_ = true;
-  robot_->pressEmergencyStop();
+  robot_->setEmergencyStop(true);
   laser_->setInterlocks(door_closed_, emergency_stop_);
 }
 
 void EmulatedCell::releaseEmergencyStop() {
   catchUp();
   emergency_stop_ = false;
-  robot_->releaseEmergencyStop();
+  robot_->setEmergencyStop(false);
   laser_->setInterlocks(door_closed_, emergency_stop_);
 }
 
@@ -127,7 +115,7 @@ void EmulatedCell::clearWeldRecord() {
 
 Pose EmulatedCell::actualToolPose(const Pose& T_N_T) {
   catchUp();
-  return actual_.dgm(robot_->linkJoints()) * T_N_T;
+  return actual_.dgm(robot_->jointPort().linkJoints()) * T_N_T;
 }
 
 std::span<const AcquisitionTruth> EmulatedCell::acquisitions() {

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "rlw/core/units.hpp"
-#include "rlw/interfaces/robot_info.hpp"
+#include "rlw/emulator/emulated_robot.hpp"
 #include "rlw/seam/standard_seam.hpp"
 
 namespace rlw {
@@ -19,7 +19,8 @@ std::vector<SeamModel> defaultSeams() {
 }
 
 Status EmulatedCellConfig::validate() const noexcept {
-  if (Status s = robot.validate(); !s.ok()) return s;
+  // The controller's part (arm, cycle, encoder step, stream sizes) as its runtime checks it.
+  if (Status s = emulatedControllerConfig(*this).validate(); !s.ok()) return s;
   const ActualModelMagnitudes& m = actual_model_magnitudes;
   if (!(m.encoder_offset_mean_abs_rad >= 0.0) || !(m.arm_length_sigma_mm >= 0.0) ||
       !(m.link_angle_sigma_rad >= 0.0) || !std::isfinite(m.encoder_offset_mean_abs_rad) ||
@@ -35,16 +36,7 @@ Status EmulatedCellConfig::validate() const noexcept {
   if (Status s = robot.limits.checkPosition(q_initial_rad); !s.ok()) {
     return Error::format(ErrorKind::kInvalidArgument, "initial joints: {}", s.error().message());
   }
-  if (motion.cycle_ns <= 0) {
-    return Error::format(ErrorKind::kInvalidArgument, "controller cycle {} ns must be positive",
-                         motion.cycle_ns);
-  }
   if (Status s = joint_controller.validate(); !s.ok()) return s;
-  if (!(encoder_resolution_rad > 0.0 && encoder_resolution_rad <= kMaxEncoderResolutionRad)) {
-    return Error::format(ErrorKind::kInvalidArgument,
-                         "encoder resolution {} rad is out of range; allowed above 0 up to {} rad (RobotInfo's bound)",
-                         encoder_resolution_rad, kMaxEncoderResolutionRad);
-  }
   if (elasticity.enabled) {
     if (Status s = elasticity.validate(); !s.ok()) return s;
     // The link is integrated in the joint controller's RK4 steps: keep ω_n h small for accuracy.
@@ -63,11 +55,6 @@ Status EmulatedCellConfig::validate() const noexcept {
     return Error(ErrorKind::kInvalidArgument, "the tools T_N_L and T_N_S must be finite poses");
   }
   if (Status s = sensor.validate(); !s.ok()) return s;
-  if (sample_capacity == 0 || trigger_capacity == 0) {
-    return Error::format(ErrorKind::kInvalidArgument,
-                         "stream capacities (joint samples {}, trigger events {}) must be positive",
-                         sample_capacity, trigger_capacity);
-  }
   return {};
 }
 

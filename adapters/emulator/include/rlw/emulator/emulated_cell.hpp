@@ -2,9 +2,10 @@
 // reference every adapter is measured against (docs/emulator.md; thesis 2.3, 3.5.4).
 //
 // It owns the cell's parts and steps them together, one 4 ms controller cycle at a time, on its
-// SimulatedClock: the robot (EmulatedRobot: setpoint generator, joint controller and elastic links,
-// encoders, streams), then the laser (EmulatedLaser: the equipment of the cycle's setpoint, the
-// interlocks, the weld record of the actual focal point), then the sensor (EmulatedSensor: the
+// SimulatedClock: the robot (EmulatedRobot: the controller runtime — setpoint generator, streams,
+// triggers — over the emulated joint level of joint controller, elastic links and encoders), then
+// the laser (EmulatedLaser: the controller's process outputs of the cycle, the interlocks, the weld
+// record of the actual focal point), then the sensor (EmulatedSensor: the
 // cycle's triggers, the images whose acquisition time t_S fell in the cycle, the result packets that
 // arrived by its end). The controller uses the nominal model; the actual model of the config
 // (ActualRobotModel) turns the link angles the arm really has into the poses of its tools in the
@@ -92,8 +93,7 @@ class EmulatedCell final : public IClock {
   friend class EmulatedRobot;
   friend class EmulatedLaser;
   friend class EmulatedSensor;
-  EmulatedCell(const EmulatedCellConfig& config, const SimulatedClock& clock,
-               std::unique_ptr<MotionController> motion);
+  EmulatedCell(const EmulatedCellConfig& config, const SimulatedClock& clock);
 
   /// At a positive time_scale, steps until the simulation has caught up with the wall clock.
   void catchUp() noexcept;

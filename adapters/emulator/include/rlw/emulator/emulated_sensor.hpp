@@ -1,6 +1,11 @@
 // rlw/emulator/emulated_sensor.hpp — EmulatedSensor: the emulated cell's laser-line seam sensor, an
-// ISensor (thesis 2.2.3 the Falldorf sensor, 3.5.2 the laser-line model, 6.5.1 triggering and the
-// time delay ΔT).
+// ISensor (thesis 2.2.3 the Falldorf sensor, 2.4.4 the Communicator, 3.5.2 the laser-line model,
+// 6.5.1 triggering and the time delay ΔT).
+//
+// It is the sensor PC's runtime (rlw/falldorf/sensor_pc_runtime.hpp, what a Falldorf sensor PC
+// runs) over the emulated image processing (EmulatedInspectorPort), with the network between the
+// sensor PC and the controller emulated on both ways: the trigger datagrams and the sensor PC's
+// polling for them, the result packets and their faults, the controller's reading of its socket.
 //
 // Every image applies the laser-line model (LaserLineSensorModel) to the scene's seams at the
 // sensor's ACTUAL pose at the true acquisition time t_S:
@@ -36,6 +41,7 @@
 #include <span>
 
 #include "rlw/emulator/acquisition_truth.hpp"
+#include "rlw/emulator/emulated_inspector_port.hpp"
 #include "rlw/interfaces/i_sensor.hpp"
 #include "rlw/interfaces/trigger_event.hpp"
 #include "rlw/kinematics/joint_vector.hpp"
@@ -84,10 +90,7 @@ class EmulatedSensor final : public ISensor {
 
   // The cell's side, once per cycle.
   /// The link angles and velocities at a cycle end.
-  struct LinkState {
-    JointVector q_rad = JointVector::Zero();
-    JointVector qd_rad_s = JointVector::Zero();
-  };
+  using LinkState = EmulatedInspectorPort::LinkState;
   /// The cycle from t0 to t1: the triggers the robot sent in it, and the links at both ends.
   void step(Nanoseconds t0_ns, Nanoseconds t1_ns, const LinkState& at_t0, const LinkState& at_t1,
             std::span<const TriggerEvent> triggers) noexcept;

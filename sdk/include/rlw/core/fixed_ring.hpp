@@ -1,7 +1,7 @@
-// fixed_ring.hpp — FixedRing<T>: a ring of fixed capacity for the emulated controller's streams
-// (joint samples, trigger events; thesis 6.5.1: the joint measurements kept in a cyclic buffer on
-// the controller). Storage is allocated once, at construction; pushing and draining never allocate.
-// When full, a push drops the oldest item and counts it.
+// rlw/core/fixed_ring.hpp — FixedRing<T>: a ring of fixed capacity for the controller runtime's
+// streams (joint samples, trigger events; thesis 6.5.1: the joint measurements kept in a cyclic
+// buffer on the controller). Storage is allocated once, at construction; pushing and draining never
+// allocate. When full, a push drops the oldest item and counts it.
 #pragma once
 
 #include <algorithm>
@@ -9,12 +9,12 @@
 #include <span>
 #include <vector>
 
-namespace rlw::emulator_detail {
+namespace rlw {
 
 template <typename T>
 class FixedRing {
  public:
-  /// `capacity` must be positive (the cell's config validates it).
+  /// `capacity` must be positive (the runtime's config validates it).
   explicit FixedRing(std::size_t capacity) : items_(capacity) {}
 
   void push(const T& item) noexcept {
@@ -47,4 +47,4 @@ class FixedRing {
   std::size_t dropped_ = 0;
 };
 
-}  // namespace rlw::emulator_detail
+}  // namespace rlw
