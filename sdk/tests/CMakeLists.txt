@@ -13,7 +13,7 @@ rlw_add_gtest(NAME rlw_sdk_tests TARGET rlw_sdk_tests SHARDS 2 COST 60)
 # driven with bytes, and clients and servers over loopback, serving the emulated cell (which is
 # why they are not in rlw_sdk_tests: the SDK's own tests do not depend on an adapter).
 file(GLOB RLW_REMOTE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/remote/*.cpp)
-add_executable(rlw_remote_tests ${RLW_REMOTE_TEST_SOURCES})
+add_executable(rlw_remote_tests ${RLW_REMOTE_TEST_SOURCES} support/allocation_counter.cpp)
 target_include_directories(rlw_remote_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src/remote ${CMAKE_CURRENT_SOURCE_DIR}/remote)
 target_link_libraries(rlw_remote_tests PRIVATE rlw::remote rlw::emulator rlw_protocol_proto OpenSSL::SSL OpenSSL::Crypto
                       GTest::gtest GTest::gtest_main rlw_compile_options)

@@ -67,9 +67,18 @@ Result<std::unique_ptr<TriggerSender>> TriggerSender::open(std::string_view dest
 }
 
 Status TriggerSender::send(const TriggerEvent& trigger) {
-  const std::string datagram = encodeTriggerDatagram(trigger);
+  // Encoded into a buffer on the stack: a controller's cycle sends without allocating.
+  wire::TriggerDatagram d;
+  d.set_protocol_major(kProtocolVersion.major);
+  d.set_index(trigger.index);
+  d.set_t_ns(trigger.t_ns);
+  std::array<std::uint8_t, 64> bytes{};
+  const std::size_t size = d.ByteSizeLong();
+  if (size > bytes.size() || !d.SerializeToArray(bytes.data(), static_cast<int>(size))) {
+    return Error::format(ErrorKind::kInternal, "trigger {} does not fit its datagram", trigger.index);
+  }
   asio::error_code ec;
-  impl_->socket.send_to(asio::buffer(datagram), impl_->destination, 0, ec);
+  impl_->socket.send_to(asio::buffer(bytes.data(), size), impl_->destination, 0, ec);
   if (ec) return Error::format(ErrorKind::kIo, "trigger {} not sent: {}", trigger.index, ec.message());
   return {};
 }

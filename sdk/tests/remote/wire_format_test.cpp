@@ -10,7 +10,12 @@
 #include "frame_codec.hpp"
 #include "remote_test_support.hpp"
 #include "rlw/remote/address.hpp"
+#include "../support/allocation_counter.hpp"
+#include "rlw/controller/controller_runtime.hpp"
+#include "rlw/emulator/emulated_cell_config.hpp"
+#include "rlw/emulator/emulated_joint_port.hpp"
 #include "rlw/remote/trigger_link.hpp"
+#include "rlw/remote/udp_trigger_output.hpp"
 #include "wire_convert.hpp"
 
 namespace rlw::remote::test {
@@ -310,6 +315,35 @@ TEST(TriggerDatagrams, GoFromTheSenderToTheReceiverOverUdp) {
   ASSERT_TRUE(none.ok());
   EXPECT_FALSE(none->has_value());
   EXPECT_FALSE(TriggerSender::open("no-port").ok());
+}
+
+// The controller runtime as a controller runs it, its trigger output a UDP socket: every trigger of
+// the schedule arrives as a datagram with its index and exact controller time, and the cycles that
+// send them allocate nothing.
+TEST(TriggerDatagrams, TheControllerRuntimeSendsThemFromItsCycleWithoutAllocating) {
+  Result<std::unique_ptr<TriggerReceiver>> receiver = TriggerReceiver::open("127.0.0.1", 0);
+  ASSERT_TRUE(receiver.ok()) << receiver.error().describe();
+  Result<std::unique_ptr<UdpTriggerOutput>> output =
+      UdpTriggerOutput::open("127.0.0.1:" + std::to_string((*receiver)->port()));
+  ASSERT_TRUE(output.ok()) << output.error().describe();
+  EmulatedJointPort port(EmulatedCellConfig::defaults());
+  Result<std::unique_ptr<ControllerRuntime>> runtime = ControllerRuntime::create(ControllerConfig{}, port, **output);
+  ASSERT_TRUE(runtime.ok()) << runtime.error().describe();
+  ASSERT_TRUE((*runtime)->setTriggerSchedule(TriggerSchedule{true, 200.0, 1'000'000}).ok());
+  Nanoseconds t = 0;
+  (*runtime)->cycle(t += 4'000'000);  // the first datagram: the socket's first send
+  const ::rlw::test::AllocationCounter allocations;
+  for (int i = 0; i < 24; ++i) (*runtime)->cycle(t += 4'000'000);  // to 100 ms: 1 ms + 5 ms · k
+  EXPECT_EQ(allocations.count(), 0U);
+  EXPECT_EQ((*output)->sent(), 20U);
+  EXPECT_EQ((*output)->failed(), 0U);
+  for (std::uint64_t i = 0; i < 20; ++i) {
+    const Result<std::optional<TriggerEvent>> got = (*receiver)->receive(std::chrono::milliseconds(2000));
+    ASSERT_TRUE(got.ok());
+    ASSERT_TRUE(got->has_value()) << "trigger " << i << " did not arrive";
+    EXPECT_EQ((*got)->index, i);
+    EXPECT_EQ((*got)->t_ns, 1'000'000 + static_cast<Nanoseconds>(i) * 5'000'000);
+  }
 }
 
 }  // namespace

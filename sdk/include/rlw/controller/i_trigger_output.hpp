@@ -4,7 +4,7 @@
 //
 // Called from the runtime's cycle: send must not block or allocate. Implementations: the emulated
 // cell's in-process line to its emulated sensor; on a controller, one UDP datagram per trigger to
-// the sensor PC (the datagram of rlw/remote/trigger_link.hpp, docs/adapters.md).
+// the sensor PC (rlw/remote/udp_trigger_output.hpp).
 #pragma once
 
 #include "rlw/interfaces/trigger_event.hpp"

@@ -28,7 +28,8 @@ class TriggerSender {
   /// resolved or no socket can be opened.
   static Result<std::unique_ptr<TriggerSender>> open(std::string_view destination);
   ~TriggerSender();
-  /// One datagram, not blocking. kIo when the system refuses it (UDP does not tell about loss).
+  /// One datagram, not blocking, not allocating. kIo when the system refuses it (UDP does not tell
+  /// about loss).
   Status send(const TriggerEvent& trigger);
 
   struct Impl;
