@@ -517,9 +517,9 @@ TEST(HostileConformance, ConflictsAndEmptyNamesAreUsageErrors) {
 TEST(HostileConformance, ACertificateThatCannotBeWrittenIsAFailureNamingTheFile) {
   // Once: --json and --junit on /dev/full exited 0 and the certificate was lost without a word.
   for (const char* option : {"--json", "--junit"}) {
-    // Cell.Sync: the shorter profile (the write is the point).
-    const Outcome o = runRlw(
-        {"conformance", "--robot", "emulator", "--sensor", "emulator", "--profile", "Cell.Sync", option, "/dev/full"});
+    // A served robot where nothing listens: every check fails at once and the certificate is still
+    // written (the write is the point; the emulator's suites run once a build, in Conformance.*).
+    const Outcome o = runRlw({"conformance", "--robot", "tcp://127.0.0.1:1", "--profile", "Robot.Motion", option, "/dev/full"});
     expectFailure(o, std::string("rlw conformance: io: ") + option + " '/dev/full': cannot write it: No space left on device",
                   option);
     EXPECT_TRUE(isCharacterDevice("/dev/full"));  // written in place: never renamed over
@@ -542,7 +542,7 @@ TEST(HostileProcess, AFullStandardOutputIsAFailureForEveryCommand) {
       {"sim", "calibrate", "--procedure", "sensor-tool"},
       {"sim", "teach", "--seam", "sine", "--algorithm", "polyfit"},
       {"sim", "track", "--seam", "line", "--mode", "realtime-track"},
-      {"conformance", "--robot", "emulator", "--sensor", "emulator", "--profile", "Cell.Sync"},
+      {"conformance", "--robot", "tcp://127.0.0.1:1", "--profile", "Robot.Motion"},  // fails fast, still prints
       {"--version"},
   };
   for (const std::vector<std::string>& args : runs) {
