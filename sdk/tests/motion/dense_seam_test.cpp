@@ -21,18 +21,32 @@ struct DenseFigures {
   double orientation_deg = 0.0; // largest angle between the tool and the seam frame there
 };
 
-DenseFigures followDenseSeam(StandardSeam kind, double spacing_mm) {
-  // The seam from base points every 0.1 mm: its Catmull-Rom spline is the seam's geometry to well
-  // below a nanometre, whichever interpolation the taught locations then get.
+// A standard seam from base points every 0.1 mm: its Catmull-Rom spline is the seam's geometry to
+// well below a nanometre, whichever interpolation the taught locations then get; and its truth, the
+// seam frame every 0.01 mm of arc length. Made once per seam for the three spacings.
+struct FineSeam {
+  SeamModel seam;
+  std::vector<Pose> truth;
+};
+
+FineSeam fineSeam(StandardSeam kind) {
   StandardSeamParameters fine;
   fine.spacing_mm = 0.1;
   fine.line.base_points = 2001;
-  const Result<SeamModel> seam = makeStandardSeam(kind, fine);
+  Result<SeamModel> seam = makeStandardSeam(kind, fine);
   EXPECT_TRUE(seam.ok());
-  // The truth: the seam every 0.01 mm of arc length.
-  std::vector<Pose> truth;
-  const int pieces = static_cast<int>(std::ceil(seam->length() / 0.01));
-  for (int i = 0; i <= pieces; ++i) truth.push_back(seam->frame(seam->locationAtArcLength(i * seam->length() / pieces)));
+  FineSeam f{std::move(*seam), {}};
+  const int pieces = static_cast<int>(std::ceil(f.seam.length() / 0.01));
+  f.truth.reserve(static_cast<std::size_t>(pieces) + 1);
+  for (int i = 0; i <= pieces; ++i) {
+    f.truth.push_back(f.seam.frame(f.seam.locationAtArcLength(i * f.seam.length() / pieces)));
+  }
+  return f;
+}
+
+DenseFigures followDenseSeam(const FineSeam& fine, double spacing_mm) {
+  const SeamModel* seam = &fine.seam;
+  const std::vector<Pose>& truth = fine.truth;
   // The taught locations: the seam frame every `spacing_mm`, and the last point.
   std::vector<PathPoint> points;
   const int n = static_cast<int>(std::ceil(seam->length() / spacing_mm));
@@ -81,8 +95,9 @@ DenseFigures followDenseSeam(StandardSeam kind, double spacing_mm) {
 TEST(DenseSeam, TheDesiredPathStaysOnADenselyTaughtSeam) {
   for (const StandardSeam kind : {StandardSeam::kLine, StandardSeam::kCorner, StandardSeam::kSine,
                                   StandardSeam::kCurved, StandardSeam::kCurvedSine}) {
+    const FineSeam fine = fineSeam(kind);
     for (const auto& [spacing, bound] : {std::pair{1.0, 1e-3}, std::pair{2.0, 3e-3}, std::pair{5.0, 20e-3}}) {
-      const DenseFigures f = followDenseSeam(kind, spacing);
+      const DenseFigures f = followDenseSeam(fine, spacing);
       EXPECT_LT(f.position_mm, bound) << toString(kind) << " every " << spacing << " mm";
       std::printf("dense %s %.0f mm: %.3e mm %.3e deg\n", std::string(toString(kind)).c_str(), spacing, f.position_mm,
                   f.orientation_deg);
