@@ -220,6 +220,21 @@ TEST(RemoteFaults, WhenTheOwnerGoesTheRobotRunsToTheEndOfItsBufferAndTheLaserGoe
   EXPECT_LT((*watcher)->here(tool, Frame{})->distanceTo(last), 0.01);
   EXPECT_TRUE(served->logged("laser off"));
   EXPECT_TRUE((*watcher)->connection()->acquireOwnership().ok());  // the robot is free again
+
+  // The host comes back 5 s later: the arm has held its last location, and the host resumes from
+  // there, to the end of a new trajectory.
+  RemoteClock clock((*watcher)->connection());
+  ASSERT_TRUE(clock.sleepFor(5'000'000'000).ok());
+  EXPECT_LT((*watcher)->here(tool, Frame{})->distanceTo(last), 0.01);
+  ASSERT_TRUE((*watcher)->enablePower().ok());
+  const Pose back = last * Pose::translation(-40, 0, 0);
+  const std::vector<PathPoint> resume = {PathPoint{back, {}, {}}};
+  ASSERT_TRUE((*watcher)->startTrajectory(tool, Frame{}, resume).ok());
+  for (int i = 0; i < 100 && (*watcher)->status()->moving; ++i) ASSERT_TRUE(clock.sleepFor(100'000'000).ok());
+  const RobotStatus resumed = *(*watcher)->status();
+  EXPECT_FALSE(resumed.moving);
+  EXPECT_EQ(resumed.last_stop, StopReason::kCompleted);
+  EXPECT_LT((*watcher)->here(tool, Frame{})->distanceTo(back), 0.01);
 }
 
 TEST(RemoteFaults, ASilentOwnerIsClosedAtTheHeartbeatTimeout) {
