@@ -7,7 +7,7 @@ find_package(PNG REQUIRED)
 add_library(rlw_cli STATIC ${RLW_CLI_SOURCES})
 target_include_directories(rlw_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rlw_cli PUBLIC rlw::sdk rlw::emulator rlw::remote rlw::conformance rlw::conformance_adapters
-                      rlw::conformance_remote PRIVATE PNG::PNG rlw_compile_options)
+                      rlw::conformance_remote rlw::staubli_cs8 PRIVATE PNG::PNG rlw_compile_options)
 
 add_executable(rlw main.cpp)
 target_link_libraries(rlw PRIVATE rlw_cli rlw_compile_options)

@@ -3,6 +3,7 @@
 // the robot, its laser, its clock and the test-cell controls, and the sensor's port (SensorSocket,
 // 2000). One line per connection, handshake and fault on standard error; on SIGINT or SIGTERM the
 // robot is brought to rest, its power switched off, and a JSON summary printed on standard output.
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -11,6 +12,7 @@
 #include "json_writer.hpp"
 #include "rlw/remote/server.hpp"
 #include "rlw/remote/token.hpp"
+#include "rlw/staubli_cs8/cs8_controller_config.hpp"
 
 namespace rlw::cli {
 namespace serve_command {
@@ -56,6 +58,10 @@ constexpr OptionSpec kOptions[] = {
     OptionSpec::seed("seed of the emulated cell"),
     OptionSpec::text("trigger-udp", "also send every trigger as a UDP datagram to HOST:PORT (thesis 6.5.1)"),
     OptionSpec::text("record-dir", "write every connection's received bytes to DIR/connection-N.bin (fuzzing seeds)"),
+    OptionSpec::inputFile("controller-config",
+                          "a CS8 controller configuration (docs/adapters.md): the arm and its ranges, the cycle, buffer "
+                          "and encoder step of the emulated controller; its listening address, robot port, token file "
+                          "and trigger destination"),
 };
 
 // What the server refuses in what it was given (listening beyond loopback without a token, a
@@ -68,10 +74,24 @@ int failure(Io& io, const Error& error) {
 constexpr OptionRule kRules[] = {
     {OptionRule::Kind::kNeeds, "tls-cert", "tls-key"},
     {OptionRule::Kind::kNeeds, "tls-key", "tls-cert"},
+    // The controller configuration says these itself.
+    {OptionRule::Kind::kAtMostOne, "controller-config", "arm"},
+    {OptionRule::Kind::kAtMostOne, "controller-config", "listen"},
+    {OptionRule::Kind::kAtMostOne, "controller-config", "token-file"},
+    {OptionRule::Kind::kAtMostOne, "controller-config", "trigger-udp"},
 };
 
 int run(const Arguments& args, Io& io) {
-  const auto robot_port = static_cast<std::uint16_t>(args.integer("robot-port"));
+  // A controller configuration gives the arm, the controller's settings and where it serves.
+  std::optional<Cs8ControllerConfig> controller;
+  if (const auto file = args.value("controller-config")) {
+    Result<Cs8ControllerConfig> loaded = Cs8ControllerConfig::load(*file);
+    if (!loaded.ok()) return failure(io, loaded.error());
+    controller = std::move(*loaded);
+  }
+  // --robot-port, given, wins over the file's (a test's free port).
+  const auto robot_port = controller && !args.has("robot-port") ? controller->robot_port
+                                                                 : static_cast<std::uint16_t>(args.integer("robot-port"));
   const auto sensor_port = static_cast<std::uint16_t>(args.integer("sensor-port"));
   if (robot_port != 0 && robot_port == sensor_port) {
     return reportUsageError(
@@ -81,8 +101,11 @@ int run(const Arguments& args, Io& io) {
   remote::ServerOptions options;
   const std::string time = *args.value("time");
   if (time == "lockstep") options.time_mode = remote::TimeMode::kLockstep;
-  if (const auto file = args.value("token-file")) {
-    const Result<std::string> token = remote::readTokenFile(*file);
+  const std::optional<std::string> token_file =
+      controller ? (controller->token_file.empty() ? std::nullopt : std::optional(controller->token_file))
+                 : args.value("token-file");
+  if (token_file) {
+    const Result<std::string> token = remote::readTokenFile(*token_file);
     if (!token.ok()) {
       return token.error().kind() == ErrorKind::kInvalidArgument ? reportUsageError(io, kWords, token.error())
                                                                   : reportError(io, kWords, token.error());
@@ -92,15 +115,23 @@ int run(const Arguments& args, Io& io) {
   options.tls_certificate_file = args.value("tls-cert").value_or("");
   options.tls_private_key_file = args.value("tls-key").value_or("");
   options.heartbeat_timeout = std::chrono::milliseconds(static_cast<std::int64_t>(args.number("heartbeat-ms")));
-  options.trigger_destination = args.value("trigger-udp").value_or("");
+  options.trigger_destination =
+      controller ? controller->trigger_destination : args.value("trigger-udp").value_or("");
   options.record_directory = args.value("record-dir").value_or("");
   options.stop_on_signals = true;
   options.log = [&io](std::string_view line) { io.err << "rlw serve: " << line << std::endl; };
 
   EmulatedCellConfig config = EmulatedCellConfig::defaults();
-  const Result<RobotSpec> arm = RobotSpec::fromName(*args.value("arm"));
-  if (!arm.ok()) return reportUsageError(io, kWords, arm.error());
-  config.robot = *arm;
+  if (controller) {
+    config.robot = controller->controller.robot;
+    config.motion.cycle_ns = controller->controller.motion.cycle_ns;
+    config.motion.trajectory_capacity = controller->controller.motion.trajectory_capacity;
+    config.encoder_resolution_rad = controller->controller.encoder_resolution_rad;
+  } else {
+    const Result<RobotSpec> arm = RobotSpec::fromName(*args.value("arm"));
+    if (!arm.ok()) return reportUsageError(io, kWords, arm.error());
+    config.robot = *arm;
+  }
   config.seed = args.integer("seed");
   config.time_scale = options.time_mode == remote::TimeMode::kLockstep ? 0.0 : 1.0;
   Result<std::unique_ptr<EmulatedServedCell>> served = EmulatedServedCell::create(config);
@@ -108,7 +139,7 @@ int run(const Arguments& args, Io& io) {
 
   Result<std::unique_ptr<remote::Server>> server = remote::Server::create(**served, options);
   if (!server.ok()) return failure(io, server.error());
-  const std::string host = *args.value("listen");
+  const std::string host = controller ? controller->listen_address : *args.value("listen");
   const Result<std::uint16_t> robot = (*server)->listen({host, robot_port, remote::Services::robotPort()});
   if (!robot.ok()) return failure(io, robot.error());
   const Result<std::uint16_t> sensor = (*server)->listen({host, sensor_port, remote::Services::sensorPort()});
@@ -140,14 +171,19 @@ const Command kServeCommand = {
     "serve the emulated cell over the RLW wire protocol (robot port 4000, sensor port 2000)",
     "rlw serve --cell emulator [--robot-port 4000] [--sensor-port 2000] [--listen ADDR]\n"
     "          [--time lockstep|realtime] [--token-file F] [--tls-cert F --tls-key F] [--heartbeat-ms MS]\n"
-    "          [--arm rx90|rx130] [--seed N] [--trigger-udp HOST:PORT] [--record-dir DIR]",
+    "          [--arm rx90|rx130] [--seed N] [--trigger-udp HOST:PORT] [--record-dir DIR]\n"
+    "          [--controller-config FILE]",
     "Runs the emulated cell in this process and serves it over the RLW wire protocol\n"
     "(docs/protocol.md): the robot controller's port with the robot, its laser, its clock and the\n"
     "test-cell controls (a fresh cell, the emergency stop, the truth), and the sensor's port.\n"
     "Clients connect as tcp://HOST:PORT (tls://… with --tls-cert); the first to ask owns the robot,\n"
     "the others observe. realtime: the cell follows the wall clock; lockstep: it advances only when\n"
     "its owner sleeps on its clock, as fast as the machine allows. Listening beyond loopback needs\n"
-    "--token-file. One line per connection, handshake and fault on standard error; on SIGINT or\n"
+    "--token-file. --controller-config FILE: a CS8 controller's configuration (docs/adapters.md) sets\n"
+    "the arm, its joint ranges, the cycle, the buffer and the encoder step of the emulated controller,\n"
+    "and where it serves (listen address, robot port, token file, trigger destination) instead of\n"
+    "--arm, --listen, --token-file and --trigger-udp (a --robot-port given wins over the file's).\n"
+    "One line per connection, handshake and fault on standard error; on SIGINT or\n"
     "SIGTERM the robot is brought to rest and its power switched off, then\n"
     "{\"cell\",\"time\",\"robot_port\",\"sensor_port\",\"connections\",\"requests\",\"protocol_errors\",\n"
     "\"stream_entries_dropped\",\"cpu_s\"} is printed on standard output. Exit code 2 for a wrong\n"
