@@ -8,11 +8,11 @@
 
 #include "command.hpp"
 #include "json_writer.hpp"
-#include "svg_plot.hpp"
 #include "rlw/core/units.hpp"
 #include "rlw/emulator/emulated_cell.hpp"
 #include "rlw/emulator/motion_experiment.hpp"
 #include "rlw/emulator/motion_figures.hpp"
+#include "rlw/io/svg_plot.hpp"
 
 namespace rlw::cli {
 namespace sim_motion_command {

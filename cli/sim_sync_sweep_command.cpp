@@ -14,7 +14,7 @@
 #include "rlw/core/printable_text.hpp"
 #include "json_writer.hpp"
 #include "rlw/conformance/sync_run.hpp"
-#include "svg_plot.hpp"
+#include "rlw/io/svg_plot.hpp"
 #include "sync_cell.hpp"
 
 namespace rlw::cli {

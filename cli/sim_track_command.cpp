@@ -11,8 +11,8 @@
 #include "json_writer.hpp"
 #include "tracking_output.hpp"
 #include "weld_output.hpp"
-#include "svg_plot.hpp"
 #include "rlw/emulator/tracking_experiment.hpp"
+#include "rlw/io/svg_plot.hpp"
 #include "rlw/sync/synchroniser.hpp"
 
 namespace rlw::cli {

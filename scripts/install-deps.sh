@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages that building and testing RLW needs, when they are missing
 # (ccache and mold only speed the build up: CMake uses them when they are there; clang and its
-# runtime build the sanitizer build and the fuzz target, `cmake --workflow --preset debug`).
+# runtime build the sanitizer build and the fuzz target, `cmake --workflow --preset debug`;
+# chromium-headless-shell opens the conformance HTML report in a test of the release build, about
+# 290 MB installed, 31 s here with apt's lists fresh).
 # Idempotent, and silent when everything is already there. Needs root (or sudo) only when
 # something must be installed.
 set -euo pipefail
@@ -14,6 +16,7 @@ packages=(
   clang-14 libclang-rt-14-dev
   libpng-dev
   ccache mold
+  chromium-headless-shell
 )
 
 missing=()

@@ -1,6 +1,7 @@
 // sim_motion_command_test.cpp — `rlw sim motion`: the summary of the thesis 6.4.4 experiments on the
 // emulated robot stays within each scenario's bounds, the CSV has its exact header and one row per
-// cycle, and a seed repeats.
+// cycle, a seed repeats, and --svg plots both speeds.
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -92,6 +93,20 @@ TEST(SimMotion, BadCommandLinesAndUnwritableFiles) {
   const Outcome help = runRlw({"sim", "motion", "--help"});
   EXPECT_EQ(help.code, kExitOk);
   EXPECT_NE(help.out.find("max_tracking_error_mm"), std::string::npos);
+}
+
+TEST(SimMotion, SvgPlotsBothSpeeds) {
+  const std::string path = testing::TempDir() + "rlw_corner_speeds.svg";
+  std::remove(path.c_str());
+  const Outcome o = runRlw({"sim", "motion", "--scenario", "corner", "--svg", path});
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string svg = readFile(path);
+  EXPECT_NE(svg.find("linear speed (mm/s)"), std::string::npos);
+  EXPECT_NE(svg.find("rotational speed (deg/s)"), std::string::npos);
+  std::size_t vertices = 0;
+  for (std::size_t at = svg.find(" L"); at != std::string::npos; at = svg.find(" L", at + 1)) ++vertices;
+  EXPECT_GT(vertices, 2U * 900U);  // one vertex per 4 ms cycle and speed
+  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -7,8 +7,11 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
+
+#include "rlw/core/units.hpp"
 
 namespace rlw::conformance {
 namespace {
@@ -70,7 +73,7 @@ CartesianFigures cartesianFigures(const MotionRecord& record, std::span<const Lo
       r->figure.where = fmt::format("{}: no motion recorded", record.motion);
     }
     return {linear_speed.figure, angular_speed.figure, linear_acceleration.figure,
-            angular_acceleration.figure};
+            angular_acceleration.figure, {}, {}};
   }
   const std::vector<Pose> poses = record.desiredToolPoses();
   const double ts = nsToSeconds(record.cycle_ns);
@@ -92,6 +95,16 @@ CartesianFigures cartesianFigures(const MotionRecord& record, std::span<const Lo
     angular_speed.add(
         w[k], largestBound(record, seg, [](const MotionDescriptor& m) { return m.angular_velocity_rad_s; }),
         "angular speed", "rad/s", seg.last, t_s, record.motion);
+  }
+  Series v_series{"linear tool speed", record.motion, "time since the start (s)", "linear speed (mm/s)", {}, {}, false};
+  Series w_series{"rotational tool speed", record.motion, "time since the start (s)", "rotational speed (deg/s)",
+                  {}, {}, false};
+  for (std::size_t k = 1; k < n; ++k) {
+    const double t_s = seconds(0.5 * (time(k - 1) + time(k)));
+    v_series.x.push_back(t_s);
+    v_series.y.push_back(v[k]);
+    w_series.x.push_back(t_s);
+    w_series.y.push_back(radToDeg(w[k]));
   }
   // Rates of change of speed over the samples k−1 … k+1.
   for (std::size_t k = 1; k + 1 < n; ++k) {
@@ -121,7 +134,8 @@ CartesianFigures cartesianFigures(const MotionRecord& record, std::span<const Lo
           "angular deceleration", "rad/s^2", seg.last, t_s, record.motion);
     }
   }
-  return {linear_speed.figure, angular_speed.figure, linear_acceleration.figure, angular_acceleration.figure};
+  return {linear_speed.figure,        angular_speed.figure,  linear_acceleration.figure,
+          angular_acceleration.figure, std::move(v_series), std::move(w_series)};
 }
 
 }  // namespace rlw::conformance

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -205,12 +206,19 @@ CheckOutcome checkCalibrationConverges(const NamedCalibrationCell& cell, Calibra
     const CalibrationIteration& last = *its.back();
     o.add({figureName("final_correction_mm", step), last.correction_mm, t.correction_mm, where});
     o.add({figureName("final_correction_deg", step), radToDeg(last.correction_rad), t.correction_deg, where});
+    const auto size = [&](const CalibrationIteration& i) {
+      return std::max(i.correction_mm / t.correction_mm, radToDeg(i.correction_rad) / t.correction_deg);
+    };
+    Series convergence{"calibration convergence", std::string(toString(step)), "iteration",
+                       "correction / its threshold (converged below 1)", {}, {}, true, true};
+    for (const CalibrationIteration* it : its) {
+      convergence.x.push_back(static_cast<double>(it->iteration));
+      convergence.y.push_back(size(*it));
+    }
+    o.addSeries(std::move(convergence));
     double growth = 0.0;
     std::string grew_at = where;
     for (std::size_t k = 0; k + 1 < its.size(); ++k) {
-      const auto size = [&](const CalibrationIteration& i) {
-        return std::max(i.correction_mm / t.correction_mm, radToDeg(i.correction_rad) / t.correction_deg);
-      };
       if (size(*its[k]) < 1.0) break;  // below the threshold: converged there
       const double ratio = size(*its[k + 1]) / size(*its[k]);
       if (ratio > growth) {

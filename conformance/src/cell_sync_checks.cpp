@@ -87,6 +87,7 @@ CheckOutcome checkSynchronisedResidual(const CellFactory& make) {
   if (!run) return o;
   o.add(estimatedDelay(*run));
   addResidual(o, *run);
+  o.addSeries(residualSeries(*run));
   return o;
 }
 
@@ -217,6 +218,8 @@ CheckOutcome checkFreeRunningIsWorse(const CellFactory& make) {
   o.add({"free_running_residual_rms_um", free_running->analysis.residual_rms_um, std::nullopt,
          free_running->name});
   o.add(freeRunningCost(*triggered, *free_running));
+  o.addSeries(residualSeries(*triggered));
+  o.addSeries(residualSeries(*free_running));
   return o;
 }
 

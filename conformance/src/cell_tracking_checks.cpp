@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -111,6 +112,17 @@ void addWeldFigures(CheckOutcome& o, const TrackingRunResult& run, double limit_
   o.add({"length_welded_mm", score->length_welded_mm, std::nullopt, run.where});
   // The ends of the actual seam may lie a little beyond the nominal one's: 2 mm unwelded at most.
   o.add({"unwelded_length_mm", score->seam_length_mm - score->length_welded_mm, 2.0, run.where});
+  Series lateral{"weld errors along the seam", "lateral", "along the true seam (mm)", "error (mm)", {}, {}, false};
+  Series focal_error{"weld errors along the seam", "focal", lateral.x_label, lateral.y_label, {}, {}, false};
+  for (const WeldScoreSample& s : score->along) {
+    if (!s.on_seam) continue;
+    lateral.x.push_back(s.seam_at_mm);
+    lateral.y.push_back(s.lateral_mm);
+    focal_error.x.push_back(s.seam_at_mm);
+    focal_error.y.push_back(s.focal_mm);
+  }
+  o.addSeries(std::move(lateral));
+  o.addSeries(std::move(focal_error));
   if (!run.report.completed) o.problems.push_back("the weld did not run to the end of the seam");
 }
 

@@ -1,6 +1,9 @@
 // certificate_proto.cpp — the report's protobuf form (certificate_proto.hpp).
 #include "certificate_proto.hpp"
 
+#include <algorithm>
+#include <vector>
+
 namespace rlw::conformance {
 namespace {
 
@@ -77,7 +80,8 @@ ConformanceReport fromProto(const proto::Certificate& c) {
   for (const proto::Check& in : c.checks()) {
     CheckReport check{in.id(),      in.profile(), in.name(),
                       in.adapter(), in.robot(),   verdictFromString(in.verdict()),
-                      {},           {},           in.sensor()};
+                      {},           {},           in.sensor(),
+                      {}};
     for (const proto::Figure& f : in.figures()) {
       check.figures.push_back({f.name(), f.value(),
                                f.has_threshold() ? std::optional<double>(f.threshold()) : std::nullopt,
@@ -85,6 +89,39 @@ ConformanceReport fromProto(const proto::Certificate& c) {
     }
     check.messages.assign(in.messages().begin(), in.messages().end());
     report.checks.push_back(std::move(check));
+  }
+  return report;
+}
+
+proto::RunReport toRunReport(const ConformanceReport& report) {
+  proto::RunReport run;
+  *run.mutable_certificate() = toProto(report);
+  for (const CheckReport& check : report.checks) {
+    for (const Series& s : check.series) {
+      proto::Series* out = run.add_series();
+      out->set_check(check.id);
+      out->set_plot(s.plot);
+      out->set_label(s.label);
+      out->set_x_label(s.x_label);
+      out->set_y_label(s.y_label);
+      out->mutable_x()->Add(s.x.begin(), s.x.end());
+      out->mutable_y()->Add(s.y.begin(), s.y.end());
+      out->set_markers(s.markers);
+      out->set_log_y(s.log_y);
+    }
+  }
+  return run;
+}
+
+ConformanceReport fromRunReport(const proto::RunReport& run) {
+  ConformanceReport report = fromProto(run.certificate());
+  for (const proto::Series& in : run.series()) {
+    const auto check = std::find_if(report.checks.begin(), report.checks.end(),
+                                    [&](const CheckReport& c) { return c.id == in.check(); });
+    if (check == report.checks.end()) continue;
+    check->series.push_back({in.plot(), in.label(), in.x_label(), in.y_label(),
+                             std::vector<double>(in.x().begin(), in.x().end()),
+                             std::vector<double>(in.y().begin(), in.y().end()), in.markers(), in.log_y()});
   }
   return report;
 }

@@ -46,6 +46,7 @@ void CheckCollector::OnTestEnd(const testing::TestInfo& test) {
     check.messages.push_back(std::move(message));
   }
   check.figures = FigureRecorder::instance().figures(check.id);
+  check.series = FigureRecorder::instance().series(check.id);
   checks_.push_back(std::move(check));
   if (const std::optional<AdapterReport> adapter = FigureRecorder::instance().adapter(checks_.back().id);
       adapter && std::find(adapters_.begin(), adapters_.end(), *adapter) == adapters_.end()) {

@@ -1,6 +1,7 @@
 // check_collector.hpp — CheckCollector: the conformance runner's googletest event listener. It turns
 // every finished test of a profile's suite into a CheckReport: googletest's verdict and messages,
-// the figures the test recorded (FigureRecorder) and the adapters its robot (and sensor) reported.
+// the figures and series the test recorded (FigureRecorder) and the adapters its robot (and sensor)
+// reported.
 // A cell profile's test names its robot and sensor "<robot>_with_<sensor>".
 #pragma once
 

@@ -1,6 +1,8 @@
 // figure_recorder.cpp — the process-wide figure record (rlw/conformance/figure_recorder.hpp).
 #include "rlw/conformance/figure_recorder.hpp"
 
+#include <utility>
+
 #include <gtest/gtest.h>
 
 namespace rlw::conformance {
@@ -13,6 +15,12 @@ FigureRecorder& FigureRecorder::instance() {
 void FigureRecorder::recordFigure(const std::string& test_id, const Figure& figure) {
   const std::lock_guard lock(mutex_);
   figures_[test_id].push_back(figure);
+}
+
+void FigureRecorder::recordSeries(const std::string& test_id, const Series& series) {
+  Series kept = downsampled(series);
+  const std::lock_guard lock(mutex_);
+  series_[test_id].push_back(std::move(kept));
 }
 
 void FigureRecorder::recordAdapter(const std::string& test_id, const AdapterReport& adapter) {
@@ -29,6 +37,12 @@ std::vector<Figure> FigureRecorder::figures(const std::string& test_id) const {
   const std::lock_guard lock(mutex_);
   const auto it = figures_.find(test_id);
   return it == figures_.end() ? std::vector<Figure>{} : it->second;
+}
+
+std::vector<Series> FigureRecorder::series(const std::string& test_id) const {
+  const std::lock_guard lock(mutex_);
+  const auto it = series_.find(test_id);
+  return it == series_.end() ? std::vector<Series>{} : it->second;
 }
 
 std::optional<AdapterReport> FigureRecorder::adapter(const std::string& test_id) const {
@@ -48,6 +62,7 @@ std::optional<SensorReport> FigureRecorder::sensor(const std::string& test_id) c
 void FigureRecorder::clear() {
   const std::lock_guard lock(mutex_);
   figures_.clear();
+  series_.clear();
   adapters_.clear();
   sensors_.clear();
 }
@@ -65,5 +80,7 @@ void recordFigure(const Figure& figure) {
   }
   FigureRecorder::instance().recordFigure(currentTestId(), figure);
 }
+
+void recordSeries(const Series& series) { FigureRecorder::instance().recordSeries(currentTestId(), series); }
 
 }  // namespace rlw::conformance

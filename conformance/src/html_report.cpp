@@ -8,7 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "markup_escape.hpp"
+#include "rlw/io/markup_escape.hpp"
+#include "rlw/io/svg_plot.hpp"
 
 namespace rlw::conformance {
 namespace {
@@ -19,7 +20,9 @@ constexpr std::string_view kStyle =
     "th,td{border:1px solid #ccc;padding:4px 8px;text-align:left;vertical-align:top;font-size:90%}"
     "th{background:#f2f2f2}td.num{text-align:right;font-family:monospace}"
     ".pass{background:#e3f4e3}.fail{background:#f9dede}.not-verified{background:#fdf3d8}"
-    ".verdict{font-weight:bold;white-space:nowrap}";
+    ".verdict{font-weight:bold;white-space:nowrap}"
+    "figure.plot{display:inline-block;margin:0 1em 1em 0;vertical-align:top}"
+    "figure.plot svg{max-width:100%;height:auto}figcaption{font-size:90%;font-family:monospace}";
 
 std::string_view cssClass(Verdict verdict) noexcept {
   switch (verdict) {
@@ -44,6 +47,36 @@ void figures(std::string& out, const CheckReport& c) {
                    escapeMarkup(f.where));
   }
   out += "</table></td>";
+}
+
+// The check's series, a plot per plot title in the order they were first recorded: inline SVG, or
+// the reason a plot could not be drawn.
+void plots(std::string& out, const CheckReport& c) {
+  std::vector<std::string> titles;
+  for (const Series& s : c.series) {
+    if (std::find(titles.begin(), titles.end(), s.plot) == titles.end()) titles.push_back(s.plot);
+  }
+  for (const std::string& title : titles) {
+    PlotSpec plot;
+    plot.title = title;
+    for (const Series& s : c.series) {
+      if (s.plot != title) continue;
+      if (plot.series.empty()) {
+        plot.x_label = s.x_label;
+        plot.y_label = s.y_label;
+        plot.log_y = s.log_y;
+      }
+      plot.series.push_back({s.label, s.x, s.y, s.markers});
+    }
+    fmt::format_to(std::back_inserter(out), "<figure class=\"plot\"><figcaption>{}</figcaption>", escapeMarkup(c.id));
+    if (const Result<std::string> svg = renderSvgElement(plot); svg.ok()) {
+      out += *svg;
+    } else {
+      fmt::format_to(std::back_inserter(out), "<p class=\"fail\">{}: not plotted: {}</p>", escapeMarkup(title),
+                     escapeMarkup(svg.error().message()));
+    }
+    out += "</figure>\n";
+  }
 }
 
 }  // namespace
@@ -89,6 +122,14 @@ std::string htmlReport(const ConformanceReport& report) {
       out += "</td></tr>\n";
     }
     out += "</table>\n";
+    // Below the table, what its checks plotted.
+    bool heading = false;
+    for (const CheckReport& c : report.checks) {
+      if (c.profile != profile || c.series.empty()) continue;
+      if (!heading) fmt::format_to(std::back_inserter(out), "<h3>{}: plots</h3>\n", escapeMarkup(profile));
+      heading = true;
+      plots(out, c);
+    }
   }
   out += "</body></html>\n";
   return out;

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "markup_escape.hpp"
+#include "rlw/io/markup_escape.hpp"
 
 namespace rlw::conformance {
 namespace {

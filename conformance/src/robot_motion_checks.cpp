@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -219,9 +220,11 @@ CheckOutcome checkJointVelocityContinuous(const RobotUnderTest& robot) {
 
 CheckOutcome checkCartesianSpeedWithinDescriptors(const RobotUnderTest& robot) {
   return forEachBasicMotion(robot, [](CheckOutcome& o, const MotionRecord& r, const RobotStatus&) {
-    const CartesianFigures c = cartesianFigures(r, locationPasses(r));
+    CartesianFigures c = cartesianFigures(r, locationPasses(r));
     o.add(c.linear_speed);
     o.add(c.angular_speed);
+    o.addSeries(std::move(c.linear_speed_series));
+    o.addSeries(std::move(c.angular_speed_series));
   });
 }
 

@@ -35,6 +35,7 @@ void reportOutcome(const CheckOutcome& outcome) {
     recordFigure(f);
     if (!f.passed()) ADD_FAILURE() << describe(f);
   }
+  for (const Series& s : outcome.series) recordSeries(s);
   for (const std::string& p : outcome.problems) ADD_FAILURE() << p;
   if (outcome.skipped) GTEST_SKIP() << *outcome.skipped;
 }

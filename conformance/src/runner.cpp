@@ -1,6 +1,6 @@
 // runner.cpp — the conformance runner (rlw/conformance/runner.hpp): googletest in a forked child
 // of this process, a CheckCollector listening, the report back over a pipe as a serialised
-// certificate message.
+// run report message (the certificate and the checks' series beside it).
 #include "rlw/conformance/runner.hpp"
 
 #include <algorithm>
@@ -118,7 +118,7 @@ bool writeAll(int fd, const std::string& bytes) {
   report.sensors = collector->sensors();
   report.profiles = profile_names;
   report.checks = collector->checks();
-  const bool written = writeAll(fd, toProto(report).SerializeAsString());
+  const bool written = writeAll(fd, toRunReport(report).SerializeAsString());
   close(fd);
   _exit(written ? 0 : 3);
 }
@@ -165,11 +165,11 @@ Result<ConformanceReport> runForked(const std::string& filter,
     return Error::format(ErrorKind::kInternal, "the conformance run ended with exit code {}: a check exited",
                          WIFEXITED(status) ? WEXITSTATUS(status) : -1);
   }
-  proto::Certificate certificate;
-  if (!certificate.ParseFromString(bytes)) {
+  proto::RunReport run;
+  if (!run.ParseFromString(bytes)) {
     return Error(ErrorKind::kInternal, "the conformance run's report could not be read");
   }
-  return fromProto(certificate);
+  return fromRunReport(run);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -52,6 +53,22 @@ Figure residualMax(const SyncRun& run) {
 
 Figure residualRms(const SyncRun& run) {
   return {"residual_rms_um", run.analysis.residual_rms_um, std::nullopt, run.name};
+}
+
+Series residualSeries(const SyncRun& run) {
+  Series s{"synchronised residual",
+           run.settings.sensor_mode == SensorMode::kTriggered ? "triggered" : "free-running",
+           "time since the first result (s)",
+           "residual e_i (um)",
+           {},
+           {},
+           false};
+  const std::vector<TimedValue>& e = run.analysis.residual_um;
+  for (const TimedValue& v : e) {
+    s.x.push_back(nsToSeconds(v.t_ns - e.front().t_ns));
+    s.y.push_back(v.value);
+  }
+  return s;
 }
 
 PairingFigures pairingFigures(const SyncRun& run, const CellTruth& truth) {

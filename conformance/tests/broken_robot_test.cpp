@@ -267,6 +267,26 @@ TEST(Runner, AFailingCheckFailsTheRunAndSaysWhy) {
     ASSERT_NE(miss, c.figures.end());
     EXPECT_GT(miss->value, *miss->threshold);
   }
+  // The speeds the speed check plotted reach the runner, bounded: linear and rotational of each of
+  // its three motions, the tool moving in each (the faults are in appending, not in speed; the
+  // line's rotational speed is zero throughout).
+  const auto speeds = std::find_if(report->checks.begin(), report->checks.end(), [](const CheckReport& c) {
+    return c.id == "faulty/RobotMotion.CartesianSpeedWithinDescriptors/rx90";
+  });
+  ASSERT_NE(speeds, report->checks.end());
+  ASSERT_EQ(speeds->series.size(), 6U);
+  for (const Series& s : speeds->series) {
+    EXPECT_TRUE(s.plot == "linear tool speed" || s.plot == "rotational tool speed") << s.plot;
+    EXPECT_EQ(s.x.size(), s.y.size());
+    EXPECT_GE(s.x.size(), kMaxSeriesPoints / 3) << s.label;  // a point a run at least: downsampled, not cut
+    EXPECT_LE(s.x.size(), kMaxSeriesPoints) << s.label;
+    if (s.plot == "linear tool speed") {
+      EXPECT_GT(*std::max_element(s.y.begin(), s.y.end()), 1.0) << s.label;
+    }
+  }
+  EXPECT_GT(*std::max_element(speeds->series[3].y.begin(), speeds->series[3].y.end()), 1.0);  // the corner turns
+  EXPECT_EQ(speeds->series[0].label, "line");
+  EXPECT_EQ(speeds->series[2].label, "corner");
   ASSERT_EQ(report->adapters.size(), 1U);
   EXPECT_EQ(report->adapters.front().name, "faulty");
   EXPECT_EQ(report->adapters.front().reported_name, "emulator");

@@ -6,6 +6,7 @@
 // runs the profile for a robot with a sensor, and refuses what it cannot run.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -419,6 +420,22 @@ TEST(Runner, RunsTheCellProfileForARobotWithASensor) {
     EXPECT_EQ(c.robot, "rx90");
     EXPECT_EQ(c.sensor, "emulator");
     EXPECT_EQ(c.id, "emulator/CellSync." + c.name + "/rx90_with_emulator");
+  }
+  // The residual the checks plotted reaches the runner, downsampled with its peak: the largest |e_i|
+  // of the series is the figure residual_max_um itself.
+  for (const CheckReport& c : report->checks) {
+    if (c.name != "SynchronisedResidual" && c.name != "FreeRunningIsWorse") continue;
+    ASSERT_EQ(c.series.size(), c.name == "SynchronisedResidual" ? 1U : 2U) << c.id;
+    const Series& e = c.series.front();
+    EXPECT_EQ(e.plot, "synchronised residual");
+    EXPECT_EQ(e.label, "triggered");
+    EXPECT_LE(e.y.size(), kMaxSeriesPoints);
+    double largest = 0.0;
+    for (const double y : e.y) largest = std::max(largest, std::abs(y));
+    const auto max = std::find_if(c.figures.begin(), c.figures.end(),
+                                  [](const Figure& f) { return f.name == "residual_max_um"; });
+    ASSERT_NE(max, c.figures.end()) << c.id;
+    EXPECT_EQ(largest, max->value) << c.id;
   }
   ASSERT_EQ(report->sensors.size(), 1U);
   EXPECT_EQ(report->sensors.front().name, "emulator");

@@ -1,6 +1,20 @@
 // report_test.cpp — the certificate's JSON through protobuf's JSON mapping, the JUnit XML and the
-// summary of a report with a pass, a failure and a skip; the runner's refusals.
+// summary of a report with a pass, a failure and a skip; the runner's refusals; the series a check
+// plots, bounded, left out of the certificate and drawn in the HTML report, whose page headless
+// Chromium renders (in the release build: HtmlReportInBrowser).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -14,6 +28,7 @@
 #include "rlw/conformance/junit_xml.hpp"
 #include "rlw/conformance/report_summary.hpp"
 #include "rlw/conformance/runner.hpp"
+#include "rlw/conformance/series.hpp"
 
 namespace rlw::conformance::test {
 namespace {
@@ -35,7 +50,8 @@ ConformanceReport sampleReport() {
        Verdict::kPass,
        {Figure{"max_location_miss_um", 0.04, 1.0, "corner, location 3 of 6"}},
        {},
-       ""},
+       "",
+       {}},
       {"acme/RobotMotion.StopDecelerates/rx90",
        "Robot.Motion",
        "StopDecelerates",
@@ -44,7 +60,8 @@ ConformanceReport sampleReport() {
        Verdict::kFail,
        {Figure{"stop_time_s", 0.3, 0.11, "stop-line"}, Figure{"info_only", 7.0, std::nullopt, ""}},
        {"stop_time_s 0.3 exceeds 0.11 (stop-line) & <more>"},
-       ""},
+       "",
+       {}},
       {"acme/RobotMotion.EmergencyStopDecelerates/rx90",
        "Robot.Motion",
        "EmergencyStopDecelerates",
@@ -53,7 +70,8 @@ ConformanceReport sampleReport() {
        Verdict::kNotVerified,
        {},
        {"no hook"},
-       ""},
+       "",
+       {}},
   };
   return r;
 }
@@ -152,6 +170,234 @@ TEST(HtmlReport, OnePageWithEveryCheckItsVerdictAndFiguresAndNothingFetched) {
   EXPECT_EQ(html.find("<h2>Robot.Motion</h2>"), html.rfind("<h2>Robot.Motion</h2>"));  // one table a profile
   // Self-contained: no script, no link, no source fetched.
   for (const char* fetch : {"<script", "<link", "src=", "href=", "http"}) EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
+}
+
+// x = 0 … n−1 and y = f(x).
+template <typename F>
+Series seriesOf(std::string plot, std::string label, std::size_t n, F f, bool markers = false) {
+  Series s{std::move(plot), std::move(label), "x (unit)", "y (unit)", {}, {}, markers};
+  for (std::size_t i = 0; i < n; ++i) {
+    s.x.push_back(static_cast<double>(i));
+    s.y.push_back(f(static_cast<double>(i)));
+  }
+  return s;
+}
+
+TEST(Series, DownsamplingKeepsThePeaksTheBreaksAndTheBound) {
+  // 1000 points of a ramp, with one spike up, one down and a lost sample.
+  Series s = seriesOf("p", "l", 1000, [](double x) { return 0.01 * x; });
+  s.y[123] = 50.0;
+  s.y[777] = -20.0;
+  s.y[500] = std::nan("");
+  const Series d = downsampled(s);
+  ASSERT_LE(d.x.size(), kMaxSeriesPoints);
+  ASSERT_EQ(d.x.size(), d.y.size());
+  EXPECT_GE(d.x.size(), 2U * (kMaxSeriesPoints / 3));  // a low and a high of every run
+  EXPECT_EQ(d.plot, "p");
+  EXPECT_EQ(d.label, "l");
+  const auto at = [&](double x) { return std::find(d.x.begin(), d.x.end(), x) - d.x.begin(); };
+  ASSERT_LT(static_cast<std::size_t>(at(123.0)), d.x.size());
+  EXPECT_EQ(d.y[static_cast<std::size_t>(at(123.0))], 50.0);
+  EXPECT_EQ(d.y[static_cast<std::size_t>(at(777.0))], -20.0);
+  ASSERT_LT(static_cast<std::size_t>(at(500.0)), d.x.size());
+  EXPECT_TRUE(std::isnan(d.y[static_cast<std::size_t>(at(500.0))]));
+  EXPECT_EQ(std::count_if(d.y.begin(), d.y.end(), [](double y) { return std::isnan(y); }), 1);
+  EXPECT_TRUE(std::is_sorted(d.x.begin(), d.x.end()));  // in their order
+  EXPECT_EQ(d.x.front(), 0.0);                          // the ramp's lowest, first
+  EXPECT_EQ(d.x.back(), 999.0);                         // and highest, last
+  // Short enough already, or unplottable: as it was.
+  const Series short_one = seriesOf("p", "l", kMaxSeriesPoints, [](double x) { return x; });
+  EXPECT_EQ(downsampled(short_one), short_one);
+  Series mismatched = seriesOf("p", "l", 1000, [](double x) { return x; });
+  mismatched.y.pop_back();
+  EXPECT_EQ(downsampled(mismatched), mismatched);
+  EXPECT_LE(downsampled(s, 1).x.size(), 3U);
+}
+
+// sampleReport with a check of each profile that plots, as the checks do, and one whose series
+// cannot be plotted.
+ConformanceReport plottedReport() {
+  ConformanceReport r = sampleReport();
+  r.profiles = {"Robot.Motion", "Cell.Sync", "Cell.Calibration", "Cell.Tracking"};
+  const auto check = [](std::string profile, std::string id, std::vector<Series> series) {
+    CheckReport c{std::move(id), std::move(profile), "Check", "acme", "rx90", Verdict::kPass, {}, {}, "falldorf", {}};
+    for (Series& s : series) c.series.push_back(downsampled(s));
+    return c;
+  };
+  // A trapezoid of 100 mm/s over 1.2 s, 4 ms a sample.
+  const auto trapezoid = [](double k) { return std::min({100.0, 1000.0 * 0.004 * k, 1000.0 * (1.2 - 0.004 * k)}); };
+  r.checks.push_back(check("Robot.Motion", "acme/RobotMotion.CartesianSpeedWithinDescriptors/rx90",
+                           {seriesOf("linear tool speed", "line", 301, trapezoid),
+                            seriesOf("linear tool speed", "corner", 250, [](double k) { return 0.4 * k; }),
+                            seriesOf("rotational tool speed", "corner", 250, [](double k) { return std::sin(0.02 * k); })}));
+  r.checks.push_back(check("Cell.Sync", "acme/CellSync.SynchronisedResidual/rx90_with_falldorf",
+                           {seriesOf("synchronised residual", "triggered", 800,
+                                     [](double k) { return 10.0 * std::sin(0.37 * k); })}));
+  r.checks.push_back(check("Cell.Calibration", "acme/CellCalibration.LaserToolConverges/rx90_with_falldorf",
+                           {seriesOf("calibration convergence", "orientation", 4, [](double k) { return 30.0 / (1.0 + k * k); }, true)}));
+  r.checks.back().series.back().log_y = true;
+  r.checks.push_back(check("Cell.Tracking", "acme/CellTracking.TracksTheLineWithoutRobotErrors/rx90_with_falldorf",
+                           {seriesOf("weld errors along the seam", "lateral", 900, [](double k) { return 0.01 * std::cos(0.01 * k); }),
+                            seriesOf("weld errors along the seam", "focal", 900, [](double k) { return 0.02 * std::sin(0.01 * k); })}));
+  Series broken = seriesOf("nothing to see", "empty", 3, [](double) { return std::nan(""); });
+  r.checks.push_back(check("Cell.Tracking", "acme/CellTracking.KeepsTheSensorOnTheSeam/rx90_with_falldorf", {broken}));
+  return r;
+}
+
+TEST(HtmlReport, ThePlotsOfEveryCheckBelowItsProfilesTableAndNothingFetched) {
+  const std::string html = htmlReport(plottedReport());
+  // A plot per check and plot title, inline; the one without a finite point says why.
+  std::size_t svgs = 0;
+  for (std::size_t at = html.find("<svg "); at != std::string::npos; at = html.find("<svg ", at + 1)) ++svgs;
+  EXPECT_EQ(svgs, 5U);
+  for (const char* title : {"linear tool speed", "rotational tool speed", "synchronised residual",
+                            "calibration convergence", "weld errors along the seam"}) {
+    EXPECT_NE(html.find(std::string(">") + title + "</text>"), std::string::npos) << title;
+  }
+  EXPECT_NE(html.find("<p class=\"fail\">nothing to see: not plotted: the plot has no finite point</p>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<h3>Cell.Sync: plots</h3>"), std::string::npos);
+  EXPECT_EQ(html.find("<h3>Robot.Motion: plots</h3>"), html.rfind("<h3>Robot.Motion: plots</h3>"));
+  // Below its table: after the last row of its profile.
+  EXPECT_LT(html.find("id=\"acme/RobotMotion.CartesianSpeedWithinDescriptors/rx90\""),
+            html.find("<h3>Robot.Motion: plots</h3>"));
+  EXPECT_LT(html.find("<h3>Robot.Motion: plots</h3>"), html.find("<h2>Cell.Sync</h2>"));
+  // The calibration's iterations as points, one a iteration.
+  const std::size_t calibration = html.find("calibration convergence</text>");
+  std::size_t dots = 0;
+  for (std::size_t at = html.find("<circle", calibration); at != std::string::npos && at < html.find("</svg>", calibration);
+       at = html.find("<circle", at + 1)) {
+    ++dots;
+  }
+  EXPECT_EQ(dots, 4U);
+  for (const char* fetch : {"<script", "<link", "src=", "href=", "http", "<?xml"}) {
+    EXPECT_EQ(html.find(fetch), std::string::npos) << fetch;
+  }
+  EXPECT_LT(html.size(), 64U * 1024U);  // five plots of at most 200 points a series
+}
+
+TEST(CertificateJson, TheSeriesTravelBesideTheCertificateNotInIt) {
+  ConformanceReport without = plottedReport();
+  for (CheckReport& c : without.checks) c.series.clear();
+  const std::string with_series = certificateJson(plottedReport());
+  EXPECT_EQ(with_series, certificateJson(without));  // the same bytes, so the same digest
+  EXPECT_EQ(with_series.find("tool speed"), std::string::npos);
+}
+
+// The path of the headless browser (Debian's chromium-headless-shell), or empty.
+std::string headlessChromium() {
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path != nullptr ? path : "");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    for (const char* name : {"chromium-headless-shell", "chromium"}) {
+      const std::string candidate = dir + "/" + name;
+      if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    }
+  }
+  return {};
+}
+
+// Measures, in the page as the browser laid it out, every plot: its size on the page, its paths
+// (the series' lines) and those the browser gives a length and an extent, its circles with an
+// extent. One line a figure, into the DOM: "<width> <height> <paths> <drawn paths> <dots> <caption>".
+constexpr const char* kMeasurePlots = R"(<script>
+(function () {
+  var lines = [];
+  document.querySelectorAll('figure.plot').forEach(function (f) {
+    var svg = f.querySelector('svg');
+    var caption = f.querySelector('figcaption').textContent;
+    if (!svg) { lines.push('0 0 0 0 0 ' + caption); return; }
+    var box = svg.getBoundingClientRect();
+    var paths = Array.from(svg.querySelectorAll('path'));
+    var drawn = paths.filter(function (p) {
+      var b = p.getBBox();
+      return p.getTotalLength() > 0 && b.width > 0 && b.height > 0;
+    }).length;
+    var dots = Array.from(svg.querySelectorAll('circle')).filter(function (c) {
+      var b = c.getBBox();
+      return b.width > 0 && b.height > 0;
+    }).length;
+    lines.push([Math.round(box.width), Math.round(box.height), paths.length, drawn, dots, caption].join(' '));
+  });
+  var out = document.createElement('pre');
+  out.id = 'rlw-measured';
+  out.textContent = lines.join('\n');
+  document.body.appendChild(out);
+})();
+</script>)";
+
+TEST(HtmlReportInBrowser, HeadlessChromiumRendersEveryPlot) {
+  const std::string browser = headlessChromium();
+  if (browser.empty()) {
+    const char* ci = std::getenv("CI");
+    const std::string why =
+        "headless Chromium is not installed (Debian's chromium-headless-shell; scripts/install-deps.sh "
+        "installs it): the HTML report's plots were NOT checked in a browser";
+    if (ci != nullptr && *ci != '\0') FAIL() << why << " — and CI must check them";
+    std::fprintf(stderr, "\n*** %s ***\n\n", why.c_str());
+    GTEST_SKIP() << why;
+  }
+  const std::string html = htmlReport(plottedReport());
+  // The page as written, the measuring script added at its end (the page itself has none).
+  ASSERT_EQ(html.find("<script"), std::string::npos);
+  std::string measured_page = html;
+  measured_page.insert(measured_page.rfind("</body>"), kMeasurePlots);
+  const std::string dir = testing::TempDir() + "rlw_html_report_" + std::to_string(::getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string page = dir + "/report.html";
+  std::ofstream(page) << measured_page;
+  // Root needs --no-sandbox; the profile in the temporary directory; nothing on the network.
+  const std::string command = "timeout 120 '" + browser + "' --headless --no-sandbox --disable-gpu --no-first-run " +
+                              "--disable-background-networking --disable-extensions --user-data-dir='" + dir +
+                              "/profile' --dump-dom 'file://" + page + "' 2>'" + dir + "/stderr'";
+  std::string dom;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr) << command;
+  char buffer[65536];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) dom.append(buffer, n);
+  const int status = ::pclose(pipe);
+  std::ifstream err_file(dir + "/stderr");
+  const std::string err((std::istreambuf_iterator<char>(err_file)), std::istreambuf_iterator<char>());
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command << "\n" << err;
+  // The DOM after the page loaded: the plots as SVG elements with their paths' data.
+  const std::size_t begin = dom.find("<pre id=\"rlw-measured\">");
+  ASSERT_NE(begin, std::string::npos) << dom.substr(0, 2000) << "\n" << err;
+  const std::size_t text = begin + std::string("<pre id=\"rlw-measured\">").size();
+  std::istringstream measured(dom.substr(text, dom.find("</pre>", text) - text));
+  struct Measured {
+    int width, height, paths, drawn, dots;
+    std::string caption;
+  };
+  std::vector<Measured> plots;
+  for (std::string line; std::getline(measured, line);) {
+    std::istringstream in(line);
+    Measured m{};
+    in >> m.width >> m.height >> m.paths >> m.drawn >> m.dots >> m.caption;
+    plots.push_back(m);
+  }
+  // Robot.Motion's two plots, Cell.Sync's, Cell.Calibration's, Cell.Tracking's, and the one that
+  // could not be drawn.
+  ASSERT_EQ(plots.size(), 6U) << dom.substr(begin, 1000);
+  const std::vector<std::pair<int, int>> expected = {{2, 0}, {1, 0}, {1, 0}, {0, 4}, {2, 0}, {0, 0}};
+  for (std::size_t i = 0; i + 1 < plots.size(); ++i) {
+    const Measured& m = plots[i];
+    EXPECT_GT(m.width, 300) << m.caption;  // laid out at a readable size
+    EXPECT_GT(m.height, 150) << m.caption;
+    EXPECT_EQ(m.paths, expected[i].first) << m.caption;
+    EXPECT_EQ(m.drawn, expected[i].first) << m.caption;  // every line has a length and an extent
+    EXPECT_EQ(m.dots, expected[i].second) << m.caption;
+  }
+  EXPECT_EQ(plots.back().width, 0) << plots.back().caption;  // no SVG: the reason instead
+  EXPECT_EQ(plots[3].caption, "acme/CellCalibration.LaserToolConverges/rx90_with_falldorf");
+  // In the DOM the browser built, each line's path data has its points.
+  std::size_t lines_with_data = 0;
+  for (std::size_t at = dom.find("<path d=\"M"); at != std::string::npos; at = dom.find("<path d=\"M", at + 1)) {
+    const std::string d = dom.substr(at, dom.find('"', at + 9) - at);
+    if (std::count(d.begin(), d.end(), 'L') >= 3) ++lines_with_data;
+  }
+  EXPECT_EQ(lines_with_data, 6U);
 }
 
 TEST(ReportSummary, AVerdictPerCheckAndEveryFigureAgainstItsThreshold) {

@@ -9,7 +9,7 @@
 // segment it lies in — the descriptor of the location that ends the segment, segments delimited by
 // the location passes; a value whose samples straddle a pass takes the larger bound of the
 // segments it touches. The figures are the worst ratio of value to bound, against 1 plus a
-// discretisation tolerance.
+// discretisation tolerance; the speeds themselves come along as series, for the report's plots.
 #pragma once
 
 #include <span>
@@ -17,6 +17,7 @@
 #include "rlw/conformance/figure.hpp"
 #include "rlw/conformance/location_passes.hpp"
 #include "rlw/conformance/motion_record.hpp"
+#include "rlw/conformance/series.hpp"
 
 namespace rlw::conformance {
 
@@ -32,6 +33,11 @@ struct CartesianFigures {
   Figure angular_speed;         ///< "angular_speed_ratio"
   Figure linear_acceleration;   ///< "linear_acceleration_ratio"
   Figure angular_acceleration;  ///< "angular_acceleration_ratio"
+  /// v and ω (deg/s) against the time since the start command, at the middle of each period
+  /// (NaN across a lost sample), labelled with the motion: plots "linear tool speed" and
+  /// "rotational tool speed".
+  Series linear_speed_series;
+  Series angular_speed_series;
 };
 
 /// `passes` from locationPasses(record).

@@ -2,7 +2,8 @@
 // content of the certificate (docs/conformance.md: suite version, SDK version, adapter name and
 // version, git revision, each measured figure), for robots and, in the cell profiles, the sensors
 // on them. Plain values that map one to one onto
-// conformance/proto/rlw/conformance/certificate.proto.
+// conformance/proto/rlw/conformance/certificate.proto — but for the checks' series, which the HTML
+// report plots and which travel beside the certificate, not in it (message RunReport there).
 #pragma once
 
 #include <cstddef>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "rlw/conformance/figure.hpp"
+#include "rlw/conformance/series.hpp"
 
 namespace rlw::conformance {
 
@@ -51,6 +53,9 @@ struct CheckReport {
   std::vector<Figure> figures;
   std::vector<std::string> messages;  ///< why it failed, or why it was not verified
   std::string sensor;  ///< the sensor adapter of a cell profile: "emulator"; empty otherwise
+  /// What the check plotted, each of at most kMaxSeriesPoints points: in the HTML report, not in
+  /// the certificate (docs/conformance.md, "The HTML report").
+  std::vector<Series> series = {};
 };
 
 struct ConformanceReport {

@@ -32,8 +32,9 @@ class RobotMotion : public testing::TestWithParam<NamedRobotFactory> {
   RobotUnderTest robot_;
 };
 
-/// Reports a check's outcome to googletest from inside a test: records every figure, fails the test
-/// for every figure beyond its threshold and every problem, skips it when the check could not run.
+/// Reports a check's outcome to googletest from inside a test: records every figure and series, fails
+/// the test for every figure beyond its threshold and every problem, skips it when the check could
+/// not run.
 void reportOutcome(const CheckOutcome& outcome);
 
 /// Names the tests after the factory: "<adapter>/RobotMotion.<Check>/<factory name>".

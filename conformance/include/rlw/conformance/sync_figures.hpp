@@ -2,13 +2,14 @@
 // ΔT found against the truth, the residual of the synchronised seam, the pairing of each result
 // with its trigger (docs/errata.md, section 6.5: by index, never by arrival; a lost result is dropped,
 // never paired with the wrong joints), the accounting of lost and dropped results, and what
-// free-running costs. docs/conformance.md ("Cell.Sync") gives the reasons for the thresholds.
+// free-running costs; and the residual as a series, for the report's plots. docs/conformance.md ("Cell.Sync") gives the reasons for the thresholds.
 #pragma once
 
 #include <cstddef>
 
 #include "rlw/conformance/cell_under_test.hpp"
 #include "rlw/conformance/figure.hpp"
+#include "rlw/conformance/series.hpp"
 #include "rlw/conformance/sync_run.hpp"
 
 namespace rlw::conformance {
@@ -30,6 +31,9 @@ Figure delayError(const SyncRun& run, Nanoseconds true_delay_ns);
 Figure residualMax(const SyncRun& run);
 /// "residual_rms_um": its root mean square (for information).
 Figure residualRms(const SyncRun& run);
+/// e_i of every placed result against its time t_S since the first one's, labelled with the
+/// sensor's mode ("triggered", "free-running"): the plot "synchronised residual".
+Series residualSeries(const SyncRun& run);
 
 /// Each delivered onsheet result against the acquisition its index names.
 struct PairingFigures {

@@ -1,7 +1,7 @@
-// markup_escape.cpp — text for XML and HTML (markup_escape.hpp).
-#include "markup_escape.hpp"
+// markup_escape.cpp — text for XML, HTML and SVG (rlw/io/markup_escape.hpp).
+#include "rlw/io/markup_escape.hpp"
 
-namespace rlw::conformance {
+namespace rlw {
 
 std::string escapeMarkup(std::string_view text) {
   std::string out;
@@ -33,4 +33,4 @@ std::string escapeMarkup(std::string_view text) {
   return out;
 }
 
-}  // namespace rlw::conformance
+}  // namespace rlw

@@ -1,15 +1,15 @@
-// svg_plot_test.cpp — the SVG plots of the `rlw` tool: points land where the axes say, non-finite
-// points break a line, bad series are refused, and `rlw sim motion --svg` writes the speed plot.
+// svg_plot_test.cpp — the SVG plots (rlw/io/svg_plot.hpp): points land where the axes say, non-finite
+// points break a line, bad series are refused, an unwritable file is an error, and the element for
+// an HTML page is the document without its XML declaration.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <sstream>
+#include <string>
 
-#include "run_rlw.hpp"
-#include "svg_plot.hpp"
+#include <gtest/gtest.h>
 
-namespace rlw::cli::test {
+#include "rlw/io/svg_plot.hpp"
+
+namespace rlw {
 namespace {
 
 TEST(SvgPlot, ALineRunsCornerToCornerOfItsRoundedRange) {
@@ -23,6 +23,19 @@ TEST(SvgPlot, ALineRunsCornerToCornerOfItsRoundedRange) {
   EXPECT_NE(svg->find("a &lt;b&gt; &amp; c"), std::string::npos);
   EXPECT_EQ(svg->rfind("<?xml", 0), 0U);
   EXPECT_NE(svg->find("</svg>"), std::string::npos);
+}
+
+TEST(SvgPlot, TheElementForAPageIsTheDocumentWithoutItsDeclarations) {
+  PlotSpec plot;
+  plot.series.push_back({"s", {0.0, 1.0}, {0.0, 1.0}, false});
+  const Result<std::string> element = renderSvgElement(plot);
+  const Result<std::string> document = renderSvg(plot);
+  ASSERT_TRUE(element.ok() && document.ok());
+  EXPECT_EQ(element->rfind("<svg width=", 0), 0U) << *element;
+  EXPECT_EQ(element->find("http"), std::string::npos);
+  std::string expected = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + *element;
+  expected.insert(expected.find("<svg") + 4, " xmlns=\"http://www.w3.org/2000/svg\"");
+  EXPECT_EQ(*document, expected);
 }
 
 TEST(SvgPlot, ANonFinitePointBreaksTheLine) {
@@ -49,6 +62,24 @@ TEST(SvgPlot, LogarithmicAxisPlacesDecadesEvenly) {
   EXPECT_NE(svg->find("<circle cx=\"550.00\""), std::string::npos);
 }
 
+TEST(SvgPlot, LogarithmicYAxisPlacesDecadesEvenly) {
+  PlotSpec plot;
+  plot.log_y = true;
+  plot.series.push_back({"convergence", {1.0, 2.0, 3.0}, {100.0, 1.0, 0.01}, true});
+  const Result<std::string> svg = renderSvg(plot);
+  ASSERT_TRUE(svg.ok());
+  // y from 10^-2 (the bottom, 385) to 10^2 (the top, 40): a decade is 86.25 px.
+  EXPECT_NE(svg->find("cy=\"40.00\""), std::string::npos) << *svg;
+  EXPECT_NE(svg->find("cy=\"212.50\""), std::string::npos);
+  EXPECT_NE(svg->find("cy=\"385.00\""), std::string::npos);
+  EXPECT_NE(svg->find(">0.01</text>"), std::string::npos);
+  EXPECT_NE(svg->find(">100</text>"), std::string::npos);
+  plot.series.front().y[2] = 0.0;
+  const Result<std::string> refused = renderSvg(plot);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message().find("y must be positive"), std::string::npos);
+}
+
 TEST(SvgPlot, BadSeriesAreRefused) {
   PlotSpec lengths;
   lengths.series.push_back({"bad", {0.0, 1.0}, {0.0}, false});
@@ -71,19 +102,5 @@ TEST(SvgPlot, AnUnwritablePathIsAnIoErrorAndLeavesNothing) {
   EXPECT_EQ(s.error().kind(), ErrorKind::kIo);
 }
 
-TEST(SimMotion, SvgPlotsBothSpeeds) {
-  const std::string path = testing::TempDir() + "rlw_corner_speeds.svg";
-  std::remove(path.c_str());
-  const Outcome o = runRlw({"sim", "motion", "--scenario", "corner", "--svg", path});
-  ASSERT_EQ(o.code, 0) << o.err;
-  const std::string svg = readFile(path);
-  EXPECT_NE(svg.find("linear speed (mm/s)"), std::string::npos);
-  EXPECT_NE(svg.find("rotational speed (deg/s)"), std::string::npos);
-  std::size_t vertices = 0;
-  for (std::size_t at = svg.find(" L"); at != std::string::npos; at = svg.find(" L", at + 1)) ++vertices;
-  EXPECT_GT(vertices, 2U * 900U);  // one vertex per 4 ms cycle and speed
-  std::remove(path.c_str());
-}
-
 }  // namespace
-}  // namespace rlw::cli::test
+}  // namespace rlw

@@ -1,5 +1,5 @@
-// svg_plot.cpp — line-and-marker plots as SVG documents (svg_plot.hpp).
-#include "svg_plot.hpp"
+// svg_plot.cpp — line-and-marker plots as SVG (rlw/io/svg_plot.hpp).
+#include "rlw/io/svg_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,10 @@
 
 #include <fmt/format.h>
 
+#include "rlw/io/markup_escape.hpp"
 #include "rlw/io/text_io.hpp"
 
-namespace rlw::cli {
+namespace rlw {
 namespace {
 
 constexpr double kWidth = 720.0;
@@ -19,20 +20,6 @@ constexpr double kRight = 170.0;  // room for the legend
 constexpr double kTop = 40.0;
 constexpr double kBottom = 55.0;
 constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // A "nice" tick step (1, 2 or 5 times a power of ten) giving about `count` ticks over `span`.
 double niceStep(double span, int count) {
@@ -59,9 +46,8 @@ struct AxisRange {
   }
 };
 
-}  // namespace
-
-Result<std::string> renderSvg(const PlotSpec& plot) {
+// The <svg> element; with the SVG namespace declared when it stands alone.
+Result<std::string> svgElement(const PlotSpec& plot, bool standalone) {
   AxisRange xr;
   AxisRange yr;
   for (const PlotSeries& s : plot.series) {
@@ -76,17 +62,28 @@ Result<std::string> renderSvg(const PlotSpec& plot) {
                              "plot series '{}': x = {} on a logarithmic axis; x must be positive", s.label,
                              s.x[i]);
       }
+      if (plot.log_y && !(s.y[i] > 0.0)) {
+        return Error::format(ErrorKind::kInvalidArgument,
+                             "plot series '{}': y = {} on a logarithmic axis; y must be positive", s.label,
+                             s.y[i]);
+      }
       xr.add(plot.log_x ? std::log10(s.x[i]) : s.x[i]);
-      yr.add(s.y[i]);
+      yr.add(plot.log_y ? std::log10(s.y[i]) : s.y[i]);
     }
   }
   if (!(xr.lo <= xr.hi)) return Error(ErrorKind::kInvalidArgument, "the plot has no finite point");
   xr.pad();
   yr.pad();
-  // Round the y range out to whole ticks; the x range too unless it is logarithmic.
-  const double y_step = niceStep(yr.hi - yr.lo, 6);
-  yr.lo = std::floor(yr.lo / y_step) * y_step;
-  yr.hi = std::ceil(yr.hi / y_step) * y_step;
+  // Round the ranges out to whole ticks, a logarithmic one to whole decades.
+  double y_step = 1.0;
+  if (plot.log_y) {
+    yr.lo = std::floor(yr.lo);
+    yr.hi = std::ceil(yr.hi);
+  } else {
+    y_step = niceStep(yr.hi - yr.lo, 6);
+    yr.lo = std::floor(yr.lo / y_step) * y_step;
+    yr.hi = std::ceil(yr.hi / y_step) * y_step;
+  }
   double x_step = 1.0;
   if (plot.log_x) {
     xr.lo = std::floor(xr.lo);
@@ -100,22 +97,27 @@ Result<std::string> renderSvg(const PlotSpec& plot) {
   const double ph = kHeight - kTop - kBottom;
   const auto px = [&](double x) { return kLeft + ((plot.log_x ? std::log10(x) : x) - xr.lo) / (xr.hi - xr.lo) * pw; };
   const auto pxRaw = [&](double u) { return kLeft + (u - xr.lo) / (xr.hi - xr.lo) * pw; };
-  const auto py = [&](double y) { return kTop + (yr.hi - y) / (yr.hi - yr.lo) * ph; };
+  const auto pyRaw = [&](double u) { return kTop + (yr.hi - u) / (yr.hi - yr.lo) * ph; };
+  const auto py = [&](double y) { return pyRaw(plot.log_y ? std::log10(y) : y); };
 
   std::string svg = fmt::format(
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
+      "<svg{4} width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
       "font-family=\"sans-serif\" font-size=\"12\">\n"
       "<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n"
       "<text x=\"{2}\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">{3}</text>\n",
-      kWidth, kHeight, kLeft + pw / 2.0, escaped(plot.title));
-  // Grid and tick labels.
-  for (double y = yr.lo; y <= yr.hi + y_step * 1e-6; y += y_step) {
-    const double v = std::abs(y) < y_step * 1e-9 ? 0.0 : y;
+      kWidth, kHeight, kLeft + pw / 2.0, escapeMarkup(plot.title),
+      standalone ? " xmlns=\"http://www.w3.org/2000/svg\"" : "");
+  // Grid and tick labels; a logarithmic axis labels its decades, with fainter lines between.
+  for (double u = yr.lo; u <= yr.hi + y_step * 1e-6; u += y_step) {
+    const double v = plot.log_y ? std::pow(10.0, u) : std::abs(u) < y_step * 1e-9 ? 0.0 : u;
     svg += fmt::format(
         "<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"#ddd\"/>"
         "<text x=\"{3:.1f}\" y=\"{4:.1f}\" text-anchor=\"end\">{5:g}</text>\n",
-        kLeft, py(y), kLeft + pw, kLeft - 6.0, py(y) + 4.0, v);
+        kLeft, pyRaw(u), kLeft + pw, kLeft - 6.0, pyRaw(u) + 4.0, v);
+    for (int m = 2; plot.log_y && m <= 9 && u + 1.0 <= yr.hi + 1e-9; ++m) {
+      svg += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"#f0f0f0\"/>\n",
+                         kLeft, pyRaw(u + std::log10(m)), kLeft + pw);
+    }
   }
   if (plot.log_x) {
     for (double e = xr.lo; e <= xr.hi + 1e-9; e += 1.0) {
@@ -140,10 +142,10 @@ Result<std::string> renderSvg(const PlotSpec& plot) {
   svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>\n", kLeft,
                      kTop, pw, ph);
   svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n", kLeft + pw / 2.0,
-                     kHeight - 14.0, escaped(plot.x_label));
+                     kHeight - 14.0, escapeMarkup(plot.x_label));
   svg += fmt::format(
       "<text x=\"18\" y=\"{0:.1f}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0:.1f})\">{1}</text>\n",
-      kTop + ph / 2.0, escaped(plot.y_label));
+      kTop + ph / 2.0, escapeMarkup(plot.y_label));
   // The series and the legend.
   for (std::size_t k = 0; k < plot.series.size(); ++k) {
     const PlotSeries& s = plot.series[k];
@@ -172,10 +174,20 @@ Result<std::string> renderSvg(const PlotSpec& plot) {
     svg += fmt::format(
         "<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"{3}\" stroke-width=\"3\"/>"
         "<text x=\"{4:.1f}\" y=\"{5:.1f}\">{6}</text>\n",
-        lx, ly, lx + 20.0, colour, lx + 26.0, ly + 4.0, escaped(s.label));
+        lx, ly, lx + 20.0, colour, lx + 26.0, ly + 4.0, escapeMarkup(s.label));
   }
   svg += "</svg>\n";
   return svg;
+}
+
+}  // namespace
+
+Result<std::string> renderSvgElement(const PlotSpec& plot) { return svgElement(plot, false); }
+
+Result<std::string> renderSvg(const PlotSpec& plot) {
+  Result<std::string> element = svgElement(plot, true);
+  if (!element.ok()) return element.error();
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + *element;
 }
 
 Status writeSvg(const std::string& path, const PlotSpec& plot) {
@@ -184,4 +196,4 @@ Status writeSvg(const std::string& path, const PlotSpec& plot) {
   return writeTextFile(path, *svg, "the plot");
 }
 
-}  // namespace rlw::cli
+}  // namespace rlw
