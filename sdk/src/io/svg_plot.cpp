@@ -44,6 +44,14 @@ struct AxisRange {
       hi += d;
     }
   }
+  // Rounds the range out to whole ticks, about `ticks` of them, or a logarithmic one to whole
+  // decades; the step between ticks.
+  double roundOut(bool logarithmic, int ticks) {
+    const double step = logarithmic ? 1.0 : niceStep(hi - lo, ticks);
+    lo = std::floor(lo / step) * step;
+    hi = std::ceil(hi / step) * step;
+    return step;
+  }
 };
 
 // The <svg> element; with the SVG namespace declared when it stands alone.
@@ -74,25 +82,8 @@ Result<std::string> svgElement(const PlotSpec& plot, bool standalone) {
   if (!(xr.lo <= xr.hi)) return Error(ErrorKind::kInvalidArgument, "the plot has no finite point");
   xr.pad();
   yr.pad();
-  // Round the ranges out to whole ticks, a logarithmic one to whole decades.
-  double y_step = 1.0;
-  if (plot.log_y) {
-    yr.lo = std::floor(yr.lo);
-    yr.hi = std::ceil(yr.hi);
-  } else {
-    y_step = niceStep(yr.hi - yr.lo, 6);
-    yr.lo = std::floor(yr.lo / y_step) * y_step;
-    yr.hi = std::ceil(yr.hi / y_step) * y_step;
-  }
-  double x_step = 1.0;
-  if (plot.log_x) {
-    xr.lo = std::floor(xr.lo);
-    xr.hi = std::ceil(xr.hi);
-  } else {
-    x_step = niceStep(xr.hi - xr.lo, 8);
-    xr.lo = std::floor(xr.lo / x_step) * x_step;
-    xr.hi = std::ceil(xr.hi / x_step) * x_step;
-  }
+  const double y_step = yr.roundOut(plot.log_y, 6);
+  const double x_step = xr.roundOut(plot.log_x, 8);
   const double pw = kWidth - kLeft - kRight;
   const double ph = kHeight - kTop - kBottom;
   const auto px = [&](double x) { return kLeft + ((plot.log_x ? std::log10(x) : x) - xr.lo) / (xr.hi - xr.lo) * pw; };
