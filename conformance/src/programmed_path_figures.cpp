@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "rlw/core/units.hpp"
+#include "rlw/experiments/motion_figures.hpp"
 
 namespace rlw::conformance {
 namespace {
@@ -47,8 +48,9 @@ ProgrammedSpeedFigures programmedSpeedFigures(const MotionRecord& record, std::s
     const std::size_t s0 = segmentAt(passes, t0);
     const std::size_t s1 = segmentAt(passes, t1);
     const MotionDescriptor& m = record.points[s1].motion;
-    const double v = poses[k].distanceTo(poses[k - 1]) / ts;
-    const double w = poses[k].angleTo(poses[k - 1]) / ts;
+    const SpeedsOverCycle speeds = speedsOverCycle(poses[k - 1], poses[k], ts);
+    const double v = speeds.linear_mm_s;
+    const double w = speeds.angular_rad_s;
     // A period that straddles a pass is held to the larger bound of the two segments.
     const MotionDescriptor& m0 = record.points[s0].motion;
     const double ratio = std::max(v / std::max(m.linear_velocity_mm_s, m0.linear_velocity_mm_s),
