@@ -1,13 +1,16 @@
 // serve_command_test.cpp — `rlw serve` as a separate process on free loopback ports, stopped by its
 // process id: the whole conformance suite passes against it from this process with the figures of
 // the cell in process, bit for bit (lockstep); SIGTERM brings a moving robot to rest; the command
-// line's refusals; `rlw conformance` with server addresses (docs/protocol.md).
+// line's refusals; `rlw conformance` with server addresses (docs/protocol.md); a CS8 controller
+// configuration making the served robot that controller (docs/adapters.md).
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <fstream>
 #include <map>
 #include <mutex>
 #include <thread>
@@ -256,6 +259,39 @@ TEST(Serve, ConformanceNamesAServedCellByItsAddresses) {
   const Outcome nobody = runRlw({"conformance", "--robot", "tcp://127.0.0.1:1", "--profile", "Robot.Motion"});
   EXPECT_EQ(nobody.code, 1);
   EXPECT_NE(nobody.err.find("nothing listens at tcp://127.0.0.1:1"), std::string::npos) << nobody.err;
+}
+
+TEST(Serve, AControllerConfigurationMakesTheServedRobotThatController) {
+  const std::string path = testing::TempDir() + "rlw_serve_cs8.json";
+  std::ofstream(path) << R"({"arm_model": "rx130", "trajectory_capacity": 64,
+    "joint_ranges": {"min_deg": [-100, -137.5, -142.5, -270, -105, -270], "max_deg": [100, 137.5, 142.5, 270, 120, 270]}})";
+  ServeProcess server({"--cell", "emulator", "--controller-config", path, "--robot-port", "0", "--sensor-port", "0",
+                       "--time", "lockstep"});
+  ASSERT_TRUE(server.waitUntilServing()) << server.err();
+  EXPECT_NE(server.err().find("serving the emulated rx130"), std::string::npos) << server.err();
+  Result<std::unique_ptr<remote::RemoteRobot>> robot = remote::RemoteRobot::connect(server.address(server.robot_port));
+  ASSERT_TRUE(robot.ok()) << robot.error().describe();
+  const RobotInfo info = *(*robot)->info();
+  EXPECT_EQ(info.spec.name, "rx130");
+  EXPECT_EQ(info.trajectory_capacity, 64U);
+  EXPECT_NEAR(info.spec.limits.max_rad[0], degToRad(100.0), 1e-12);
+  ASSERT_TRUE((*robot)->enablePower().ok());
+  JointVector target = *(*robot)->here();
+  target[0] = degToRad(120.0);  // inside the RX130's ±160°, outside this controller's ±100°
+  const Status refused = (*robot)->moveJ(target, JointMotion{});
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().kind(), ErrorKind::kJointLimit) << refused.error().describe();
+  robot->reset();
+  EXPECT_EQ(server.terminate(), 0) << server.err();
+  // The options the file replaces conflict with it; a file that does not validate names its field.
+  const Outcome both = runRlw({"serve", "--cell", "emulator", "--controller-config", path, "--arm", "rx90"});
+  EXPECT_EQ(both.code, 2);
+  EXPECT_NE(both.err.find("--controller-config and --arm conflict"), std::string::npos) << both.err;
+  std::ofstream(path) << R"({"arm_model": "rx60"})";
+  const Outcome bad = runRlw({"serve", "--cell", "emulator", "--controller-config", path});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("arm_model is 'rx60'; allowed: rx90, rx130"), std::string::npos) << bad.err;
+  std::remove(path.c_str());
 }
 
 }  // namespace
