@@ -14,6 +14,11 @@ option(RLW_BUILD_TESTS "Build the unit tests (needs RLW_BUILD_EMULATOR and RLW_B
 option(RLW_BUILD_TOOLS "Build the rlw command-line tool (needs RLW_BUILD_EMULATOR)" ON)
 option(RLW_BUILD_EMULATOR "Build the emulated cell, rlw::emulator, and register it with the conformance suite" ON)
 option(RLW_BUILD_BENCH "Build the Google Benchmark executable rlw_bench (needs RLW_BUILD_EMULATOR)" ON)
+# The unit tests' binaries (sdk, emulator, adapters, conformance, the tool). OFF keeps the checks of
+# the build itself (the benchmark smoke run, the install consumer, the Debian package): CI builds and
+# runs the unit tests once, in the sanitizer build (the release preset sets it OFF;
+# docs/performance.md, "CI time").
+option(RLW_UNIT_TESTS "With RLW_BUILD_TESTS: build and run the unit tests' binaries" ON)
 option(RLW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RLW_FUZZ "Build the libFuzzer target of the wire protocol and its bounded run (clang and RLW_SANITIZE)" OFF)
 
@@ -67,7 +72,7 @@ add_subdirectory(conformance)
 if(RLW_BUILD_TOOLS)
   add_subdirectory(cli)
 endif()
-if(RLW_BUILD_TESTS)
+if(RLW_BUILD_TESTS AND RLW_UNIT_TESTS)
   add_subdirectory(sdk/tests)
 endif()
 if(RLW_BUILD_BENCH)

@@ -12,6 +12,6 @@ target_link_libraries(rlw_cli PUBLIC rlw::sdk rlw::emulator rlw::remote rlw::con
 add_executable(rlw main.cpp)
 target_link_libraries(rlw PRIVATE rlw_cli rlw_compile_options)
 
-if(RLW_BUILD_TESTS)
+if(RLW_BUILD_TESTS AND RLW_UNIT_TESTS)
   add_subdirectory(tests)
 endif()

@@ -46,7 +46,7 @@ if(RLW_BUILD_EMULATOR)
     "$<LINK_LIBRARY:WHOLE_ARCHIVE,rlw_conformance_adapters_archive>")
 endif()
 
-if(RLW_BUILD_TESTS)
+if(RLW_BUILD_TESTS AND RLW_UNIT_TESTS)
   add_subdirectory(tests)
 endif()
 

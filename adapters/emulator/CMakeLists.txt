@@ -12,7 +12,7 @@ target_include_directories(rlw_emulator PUBLIC
 target_compile_definitions(rlw_emulator PRIVATE RLW_EMULATOR_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rlw_emulator PUBLIC rlw::sdk rlw::falldorf PRIVATE $<BUILD_INTERFACE:rlw_compile_options>)
 
-if(RLW_BUILD_TESTS)
+if(RLW_BUILD_TESTS AND RLW_UNIT_TESTS)
   # One test binary for the emulated cell (the machine has 2 cores: few binaries, short runs).
   file(GLOB RLW_EMULATOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   add_executable(rlw_emulator_tests ${RLW_EMULATOR_TEST_SOURCES}

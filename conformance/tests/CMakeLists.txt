@@ -8,11 +8,6 @@ target_link_libraries(rlw_conformance_tests PRIVATE rlw::conformance rlw::confor
 # The emulator's suites are registered in this binary (rlw::conformance_adapters); as plain tests they
 # would run the whole suite once more than the tool's tests do (`rlw conformance`): left out. The
 # runner's tests run the profiles they need through runConformance, in a child of their own.
-# HtmlReportInBrowser opens the HTML report in headless Chromium: in the release build only (the page
-# is the same in both builds, and the sanitizer build is CI's slow one).
-if(RLW_SANITIZE)
-  set(RLW_CONFORMANCE_TEST_FILTER -emulator/*:HtmlReportInBrowser.*)
-else()
-  set(RLW_CONFORMANCE_TEST_FILTER -emulator/*)
-endif()
-rlw_add_gtest(NAME rlw_conformance_tests TARGET rlw_conformance_tests COST 40 FILTER ${RLW_CONFORMANCE_TEST_FILTER})
+# HtmlReportInBrowser opens the HTML report in headless Chromium (a process of its own, whichever
+# build: CI runs the unit tests in the sanitizer build).
+rlw_add_gtest(NAME rlw_conformance_tests TARGET rlw_conformance_tests COST 40 FILTER -emulator/*)
