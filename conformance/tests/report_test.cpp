@@ -1,7 +1,7 @@
 // report_test.cpp — the certificate's JSON through protobuf's JSON mapping, the JUnit XML and the
 // summary of a report with a pass, a failure and a skip; the runner's refusals; the series a check
 // plots, bounded, left out of the certificate and drawn in the HTML report, whose page headless
-// Chromium renders (in the release build: HtmlReportInBrowser).
+// Chromium renders (HtmlReportInBrowser).
 #include <sys/wait.h>
 #include <unistd.h>
 
