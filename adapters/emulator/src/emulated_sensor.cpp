@@ -26,8 +26,9 @@ using emulator_detail::roomFor;
 using emulator_detail::streamSeed;
 
 // The sensor-PC runtime's queue: drained every cycle, so a cycle's results at the highest trigger
-// rate fit with room to spare.
+// rate (40) fit with room to spare; drained in batches of kSendBatch.
 constexpr std::size_t kRuntimeQueue = 4096;
+constexpr std::size_t kSendBatch = 64;
 
 }  // namespace
 
@@ -96,7 +97,7 @@ class EmulatedSensor::Impl {
         roomFor(kMaxTriggerRateHz, t.result_latency_ms + (f.late_fraction > 0.0 ? f.late_extra_ms : 0.0) +
                                        (f.reorder_fraction > 0.0 ? EmulatedSensorFaults::kReorderHoldMs : 0.0) +
                                        cycle_ms));
-    sent_.resize(kRuntimeQueue);
+    sent_.resize(kSendBatch);
     results_.resize(config_.result_capacity);
   }
 

@@ -10,10 +10,11 @@
 //
 // Timing. The runtime's cycle is driven by the binding: once per controller cycle (4 ms on the
 // CS8), at a fixed period, it calls ControllerRuntime::cycle(t), which calls, in this order and from
-// that one thread: writeSetpoint (the target for the end of the cycle), readEncoders, then
-// writeProcessOutputs, and switchPowerOff while a power-down is under way. None of them may block
+// that one thread: emergencyStopEngaged, writeSetpoint (the target for the end of the cycle),
+// readEncoders, writeProcessOutputs, and switchPowerOff while a power-down is under way. None of them may block
 // or allocate: the whole cycle, the runtime's work included, must end well inside the period.
-// The other calls come from the runtime's IRobot side (the host's requests), never during a cycle.
+// The IRobot side (the host's requests) calls emergencyStopEngaged first too, switchPowerOn and
+// switchPowerOff; never during a cycle.
 #pragma once
 
 #include "rlw/controller/joint_feedback.hpp"
