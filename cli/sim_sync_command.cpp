@@ -1,6 +1,8 @@
 // sim_sync_command.cpp — `rlw sim sync`: the sine experiment of thesis 6.5.2 on the emulated cell
 // (docs/sync.md): the delay ΔT found by the MSE minimum against the truth, and the residual of the
 // seam synchronised with it (fig. 6.15).
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "command.hpp"
@@ -24,10 +26,62 @@ constexpr OptionSpec kOptions[] = {
                 "from the encoders' resolution at the sensor (1 µrad at about 1 m) to half the 14 mm scan line")
         .byDefault("2"),
     kLossOption,
+    OptionSpec::number("trigger-rate-hz", "the controller's trigger rate")
+        .within(Range::closed(10.0, 200.0), "Hz",
+                "at least 40 results in the sine's 4 s; at most the Falldorf sensor's 200 frames a second")
+        .byDefault("200"),
     OptionSpec::seed("seed of the emulated cell"),
     OptionSpec::flag("free-running", "the sensor runs free; results are stamped with their arrival time"),
+    kTriggerPathOption,
+    kSyncTimeOption,
     OptionSpec::flag("json", "JSON output (the only form; accepted for scripts)"),
 };
+
+void writeSpread(JsonWriter& w, std::string_view name, const TriggerRouteCounters::Spread& s) {
+  w.key(name).beginObject();
+  w.key("mean_ms").value(s.mean_ns / 1e6);
+  w.key("sd_ms").value(s.sd_ns / 1e6);
+  w.key("min_ms").value(outputMs(s.min_ns));
+  w.key("max_ms").value(outputMs(s.max_ns));
+  w.endObject();
+}
+
+// The delay the images really had, t_S − t_T over the cell's images of the run: its mean, spread
+// and peak-to-peak (ms), and what the triggers met on a routed link.
+void writeRealised(JsonWriter& w, const SyncCell& cell, const SyncCellOptions& options) {
+  double sum = 0.0;
+  double sum_sq = 0.0;
+  double lo = 0.0;
+  double hi = 0.0;
+  std::size_t n = 0;
+  for (const AcquisitionTruth& a : cell.cell->acquisitions()) {
+    const double d = outputMs(a.t_acquisition_ns - a.t_trigger_ns);
+    lo = n == 0 ? d : std::min(lo, d);
+    hi = n == 0 ? d : std::max(hi, d);
+    sum += d;
+    sum_sq += d * d;
+    ++n;
+  }
+  const double mean = n == 0 ? 0.0 : sum / static_cast<double>(n);
+  w.key("time").value(options.realtime ? "realtime" : "lockstep");
+  w.key("trigger_path").value(options.trigger_udp ? "udp" : "cell");
+  w.key("images").value(static_cast<std::uint64_t>(n));
+  w.key("realised_delay_ms").value(mean);
+  w.key("realised_delay_sd_ms").value(n == 0 ? 0.0 : std::sqrt(std::max(0.0, sum_sq / static_cast<double>(n) - mean * mean)));
+  w.key("realised_jitter_ms").value(hi - lo);
+  if (!options.trigger_udp) return;
+  const TriggerRouteCounters c = cell.cell->triggerRouteCounters();
+  w.key("trigger_link").beginObject();
+  w.key("sent").value(c.sent);
+  w.key("received").value(c.received);
+  w.key("missing").value(c.missing);
+  if (options.realtime) {
+    writeSpread(w, "latency", c.latency);
+    writeSpread(w, "cycle_lateness", c.cycle_lateness);
+    writeSpread(w, "link", c.link);
+  }
+  w.endObject();
+}
 
 int run(const Arguments& args, Io& io) {
   const SyncCellOptions options = syncCellOptions(args);
@@ -38,8 +92,9 @@ int run(const Arguments& args, Io& io) {
                                                               : reportError(io, kWords, cell.error());
   }
   const SensorMode mode = args.has("free-running") ? SensorMode::kFreeRunning : SensorMode::kTriggered;
-  const Result<conformance::SyncRun> sync = conformance::runSync(
-      cell->under_test, syncExperimentSettings(args.number("freq-hz"), args.number("amplitude-mm"), mode));
+  SineExperimentSettings settings = syncExperimentSettings(args.number("freq-hz"), args.number("amplitude-mm"), mode);
+  settings.trigger_rate_hz = args.number("trigger-rate-hz");
+  const Result<conformance::SyncRun> sync = conformance::runSync(cell->under_test, settings);
   if (!sync.ok()) return reportError(io, kWords, sync.error());
   const SineExperimentAnalysis& a = sync->analysis;
   JsonWriter w;
@@ -52,6 +107,7 @@ int run(const Arguments& args, Io& io) {
   w.key("residual_rms_um").value(a.residual_rms_um);
   w.key("results").value(static_cast<std::uint64_t>(a.results));
   w.key("dropped").value(static_cast<std::uint64_t>(a.dropped));
+  if (options.trigger_udp || options.realtime) writeRealised(w, *cell, options);
   w.endObject();
   printLine(io, w.str());
   return kExitOk;
@@ -63,10 +119,12 @@ const Command kSimSyncCommand = {
     "sim sync",
     "the sine experiment of thesis 6.5.2 on the emulated cell: sync delay and residual",
     "rlw sim sync [--delay-ms D] [--jitter-ms J] [--freq-hz F] [--amplitude-mm A] [--loss FRACTION]\n"
-    "             [--seed N] [--free-running] [--json]",
+    "             [--trigger-rate-hz R] [--seed N] [--free-running] [--trigger-path cell|udp]\n"
+    "             [--time lockstep|realtime] [--json]",
     "Runs the synchronisation experiment of thesis 6.5.2 on the emulated RX90 cell (docs/sync.md):\n"
     "the sensor tool rests over the middle of the line seam, then oscillates along y_S, A sin(2 pi F t)\n"
-    "for 4 s (at least 3 periods), while the controller triggers the sensor at 200 Hz. The delay dT\n"
+    "for 4 s (at least 3 periods), while the controller triggers the sensor at 200 Hz (--trigger-rate-hz).\n"
+    "The delay dT\n"
     "is the minimum of the MSE between the sensor's and the robot's displacement (eq. 6.28-6.29) on\n"
     "a 0.2 ms grid, refined by a parabola; the results are then synchronised with it (eq. 6.26-6.27,\n"
     "6.1), and the residual is the spread of the seam points across the seam (fig. 6.15). Prints\n"
@@ -83,6 +141,14 @@ const Command kSimSyncCommand = {
     "--free-running: the sensor acquires at its own 200 Hz and\n"
     "results carry their arrival time only; dT is then the (negative) offset from arrival to image,\n"
     "true_delay_ms its true mean, and the residual shows what running without triggers costs.\n"
+    "--trigger-path udp: every trigger travels as a UDP datagram through a socket on 127.0.0.1 from the\n"
+    "controller's cycle to the sensor PC (in lockstep the emulated network still times it: the same\n"
+    "numbers). --time realtime: the cell follows the wall clock; with udp a trigger then reaches the\n"
+    "sensor PC when its datagram is read (docs/sync.md, \"The trigger on a real socket\"). Either adds\n"
+    "  \"time\",\"trigger_path\",\"images\",\"realised_delay_ms\",\"realised_delay_sd_ms\",\"realised_jitter_ms\"\n"
+    "(t_S - t_T of the images, from the emulator's truth) and with udp \"trigger_link\":{\"sent\",\"received\",\n"
+    "\"missing\"} (realtime: and {mean_ms,sd_ms,min_ms,max_ms} of the latency from t_T to the datagram's\n"
+    "reading, of the cycle's lateness in sending it, and of the link from the cycle to the reading).\n"
     "Errors: a bad option exits 2; a sine the robot cannot follow, or an estimate not sure enough, exits\n"
     "1. At most 30 s of the cell's time (3 periods at 0.1 Hz): 0.7 s in the release build.",
     sim_sync_command::kOptions,

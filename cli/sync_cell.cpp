@@ -5,14 +5,41 @@
 #include <cmath>
 #include <unordered_map>
 
+#include <fmt/format.h>
+
+#include "rlw/remote/udp_trigger_input.hpp"
+#include "rlw/remote/udp_trigger_output.hpp"
+
 namespace rlw::cli {
+namespace {
+
+// The two ends of --trigger-path udp.
+struct TriggerLink {
+  std::unique_ptr<remote::UdpTriggerOutput> output;
+  std::unique_ptr<remote::UdpTriggerInput> input;
+};
+
+}  // namespace
+
 SyncCellOptions syncCellOptions(const Arguments& args) {
   SyncCellOptions out;
   if (args.has("delay-ms")) out.delay_ms = args.number("delay-ms");
   if (args.has("jitter-ms")) out.jitter_ms = args.number("jitter-ms");
   if (args.spec("loss") != nullptr) out.loss_fraction = args.number("loss");
   out.seed = args.integer("seed");
+  if (args.spec("trigger-path") != nullptr) out.trigger_udp = args.value("trigger-path").value_or("cell") == "udp";
+  if (args.spec("time") != nullptr) out.realtime = args.value("time").value_or("lockstep") == "realtime";
   return out;
+}
+
+Status checkTriggerPath(std::string_view name) {
+  if (name == "cell" || name == "udp") return {};
+  return Error::format(ErrorKind::kInvalidArgument, "unknown trigger path '{}': give cell or udp", name);
+}
+
+Status checkSyncTime(std::string_view name) {
+  if (name == "lockstep" || name == "realtime") return {};
+  return Error::format(ErrorKind::kInvalidArgument, "unknown time mode '{}': give lockstep or realtime", name);
 }
 
 Result<EmulatedSensorTiming> syncTiming(const SyncCellOptions& options) {
@@ -53,11 +80,24 @@ Result<SyncCell> makeSyncCell(const SyncCellOptions& options) {
   EmulatedCellConfig config = EmulatedCellConfig::defaults();
   config.seed = options.seed;
   config.sensor.timing = *timing;
+  config.time_scale = options.realtime ? 1.0 : 0.0;
   const Result<EmulatedTestCell> made = EmulatedTestCell::create(config, {std::nullopt, options.loss_fraction});
   if (!made.ok()) return made.error();
   Result<conformance::CellUnderTest> under_test = conformance::emulatedCellUnderTest(*made);
   if (!under_test.ok()) return under_test.error();
-  return SyncCell{made->shared(), std::move(*under_test)};
+  std::shared_ptr<TriggerLink> link;
+  if (options.trigger_udp) {
+    link = std::make_shared<TriggerLink>();
+    Result<std::unique_ptr<remote::UdpTriggerInput>> input = remote::UdpTriggerInput::open("127.0.0.1", 0);
+    if (!input.ok()) return input.error();
+    link->input = std::move(*input);
+    Result<std::unique_ptr<remote::UdpTriggerOutput>> output =
+        remote::UdpTriggerOutput::open(fmt::format("127.0.0.1:{}", link->input->port()));
+    if (!output.ok()) return output.error();
+    link->output = std::move(*output);
+    made->cell().routeTriggers(*link->output, *link->input);
+  }
+  return SyncCell{link, made->shared(), std::move(*under_test)};
 }
 
 int syncPeriods(double frequency_hz) {

@@ -48,9 +48,28 @@ struct SyncCellOptions {
   /// The fraction of result packets lost, [0, 1).
   double loss_fraction = 0.0;
   std::uint64_t seed = 1;
+  /// The triggers as UDP datagrams through a loopback socket (EmulatedCell::routeTriggers), not
+  /// inside the cell (--trigger-path udp).
+  bool trigger_udp = false;
+  /// The cell follows the wall clock (time_scale 1, --time realtime), not lockstep.
+  bool realtime = false;
 };
 
-/// Reads --delay-ms, --jitter-ms, --loss and --seed (ranges checked by the option layer).
+/// --trigger-path cell|udp and --time lockstep|realtime (`rlw sim sync`).
+Status checkTriggerPath(std::string_view name);
+Status checkSyncTime(std::string_view name);
+inline constexpr OptionSpec kTriggerPathOption =
+    OptionSpec::text("trigger-path",
+                     "cell: the trigger reaches the sensor inside the cell; udp: as a datagram through a loopback socket",
+                     checkTriggerPath)
+        .byDefault("cell");
+inline constexpr OptionSpec kSyncTimeOption =
+    OptionSpec::text("time", "lockstep (as fast as the machine goes) or realtime (the cell follows the wall clock)",
+                     checkSyncTime)
+        .byDefault("lockstep");
+
+/// Reads --delay-ms, --jitter-ms, --loss and --seed (ranges checked by the option layer), and
+/// --trigger-path and --time where the command has them.
 SyncCellOptions syncCellOptions(const Arguments& args);
 
 /// The default timing with the jitter sources scaled by J / jitterMs() (all three ranges about
@@ -62,12 +81,17 @@ SyncCellOptions syncCellOptions(const Arguments& args);
 Result<EmulatedSensorTiming> syncTiming(const SyncCellOptions& options);
 
 struct SyncCell {
+  /// The socket pair of --trigger-path udp (first: it outlives the cell that uses it); null
+  /// otherwise.
+  std::shared_ptr<void> trigger_link;
   std::shared_ptr<EmulatedCell> cell;
   /// The cell through the interfaces, as the Cell.Sync checks see it; its truth from the cell.
   conformance::CellUnderTest under_test;
 };
 
-/// A fresh emulated RX90 cell (time_scale 0) with the options' timing, loss and seed.
+/// A fresh emulated RX90 cell (time_scale 0, or 1 when realtime) with the options' timing, loss
+/// and seed; with trigger_udp its triggers routed through a UDP socket pair on 127.0.0.1 (kIo when
+/// none can be opened).
 Result<SyncCell> makeSyncCell(const SyncCellOptions& options);
 
 /// The periods of the sine at a frequency: 4 s of it, at least 3 (6 at 1.5 Hz, as the thesis'

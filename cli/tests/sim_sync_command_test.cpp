@@ -86,12 +86,35 @@ TEST(SimSync, FreeRunningIsWorse) {
   EXPECT_GT(field(free_running, "residual_rms_um"), field(triggered, "residual_rms_um"));
 }
 
+// Through a real UDP socket on loopback, in lockstep, the trigger's way is still the cell's model:
+// the same eight figures to the last digit; what the link saw and the images' realised delay come
+// on top.
+TEST(SimSync, TheTriggerOnALoopbackSocketGivesTheSameNumbersInLockstep) {
+  const Outcome cell = runRlw({"sim", "sync", "--seed", "2"});
+  const Outcome udp = runRlw({"sim", "sync", "--seed", "2", "--trigger-path", "udp"});
+  ASSERT_EQ(cell.code, 0) << cell.err;
+  ASSERT_EQ(udp.code, 0) << udp.err;
+  ASSERT_EQ(cell.out.back(), '\n');
+  const std::string figures = cell.out.substr(0, cell.out.size() - 2);  // without "}\n"
+  EXPECT_EQ(udp.out.rfind(figures + ",\"time\":\"lockstep\",\"trigger_path\":\"udp\",", 0), 0U) << udp.out;
+  const auto json = parseJson(udp.out);
+  EXPECT_EQ(field(json, "images"), 800.0);
+  EXPECT_NEAR(field(json, "realised_delay_ms"), 4.9, 0.02);  // the images' own mean: the truth's 4.9
+  EXPECT_LT(field(json, "realised_jitter_ms"), 0.6 + 1e-9);   // within the model's peak-to-peak
+  const auto& link = json.fields().at("trigger_link").struct_value();
+  EXPECT_EQ(field(link, "sent"), 800.0);
+  EXPECT_EQ(field(link, "received"), 800.0);
+  EXPECT_EQ(field(link, "missing"), 0.0);
+  EXPECT_EQ(link.fields().count("latency"), 0U);  // lockstep: no reading is timed
+}
+
 TEST(SimSync, BadOptionsAreOneLineUsageErrors) {
   const std::vector<std::vector<std::string>> bad = {
       {"--freq-hz", "0"},     {"--freq-hz", "fast"}, {"--amplitude-mm", "-2"}, {"--amplitude-mm", "9"},
       {"--loss", "1"},        {"--loss", "-0.1"},    {"--jitter-ms", "0"},     {"--delay-ms", "-1"},
       {"--delay-ms", "1"},    {"--seed", "x"},       {"--colour", "red"},      {"--delay-ms"},
-      {"--jitter-ms", "100"},
+      {"--jitter-ms", "100"},  {"--trigger-path", "tcp"}, {"--time", "fast"}, {"--trigger-rate-hz", "250"},
+      {"--trigger-rate-hz", "5"},
   };
   for (const std::vector<std::string>& options : bad) {
     std::vector<std::string> args = {"sim", "sync"};

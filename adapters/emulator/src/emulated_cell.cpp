@@ -3,7 +3,12 @@
 #include "rlw/emulator/emulated_cell.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
 #include <utility>
+
+#include "in_process_trigger_line.hpp"
 
 namespace rlw {
 namespace {
@@ -46,6 +51,7 @@ void EmulatedCell::step() noexcept {
   const Nanoseconds t_end_ns = t_start_ns + clock_.cycleNs();
   const EmulatedJointPort& arm = robot_->jointPort();
   const EmulatedSensor::LinkState at_start{arm.linkJoints(), arm.linkVelocities()};
+  const Nanoseconds cycle_wall_ns = route_input_ != nullptr && clock_.timeScale() > 0.0 ? clock_.scaledWallNs() : 0;
   robot_->step(t_end_ns);
   clock_.advance();
   // The controller's process outputs are wired to the laser controller.
@@ -55,7 +61,85 @@ void EmulatedCell::step() noexcept {
     laser_->record(t_end_ns, T_B_L.position(), -T_B_L.transformVector(Eigen::Vector3d::UnitZ()));
   }
   const EmulatedSensor::LinkState at_end{arm.linkJoints(), arm.linkVelocities()};
-  sensor_->step(t_start_ns, t_end_ns, at_start, at_end, robot_->cycleTriggers());
+  if (route_input_ == nullptr) {
+    sensor_->step(t_start_ns, t_end_ns, at_start, at_end, robot_->cycleTriggers(), {});
+    return;
+  }
+  receiveRouted(robot_->cycleTriggers().size(), cycle_wall_ns);
+  // In lockstep the model times the datagram's way; following the wall clock, the reading does.
+  const std::span<const Nanoseconds> arrivals =
+      clock_.timeScale() > 0.0 ? std::span<const Nanoseconds>(routed_at_ns_) : std::span<const Nanoseconds>();
+  sensor_->step(t_start_ns, t_end_ns, at_start, at_end, routed_, arrivals);
+}
+
+void EmulatedCell::routeTriggers(ITriggerOutput& output, ITriggerInput& input) {
+  catchUp();
+  const std::size_t per_cycle =
+      static_cast<std::size_t>(std::ceil(kMaxTriggerRateHz * nsToSeconds(config_.motion.cycle_ns))) + 2;
+  // Room for a cycle's triggers and as many stragglers of earlier cycles: no allocation in step().
+  routed_.reserve(2 * per_cycle);
+  routed_at_ns_.reserve(2 * per_cycle);
+  robot_->trigger_line_->routeThrough(&output);
+  route_input_ = &input;
+}
+
+TriggerRouteCounters EmulatedCell::triggerRouteCounters() {
+  catchUp();
+  TriggerRouteCounters c = route_counters_;
+  c.latency = route_latency_.spread();
+  c.cycle_lateness = route_lateness_.spread();
+  c.link = route_link_.spread();
+  return c;
+}
+
+void EmulatedCell::SpreadSums::add(Nanoseconds d_ns) noexcept {
+  min_ns = n == 0 ? d_ns : std::min(min_ns, d_ns);
+  max_ns = n == 0 ? d_ns : std::max(max_ns, d_ns);
+  sum_ns += static_cast<double>(d_ns);
+  sum_sq_ns2 += static_cast<double>(d_ns) * static_cast<double>(d_ns);
+  ++n;
+}
+
+TriggerRouteCounters::Spread EmulatedCell::SpreadSums::spread() const noexcept {
+  TriggerRouteCounters::Spread s;
+  if (n == 0) return s;
+  s.min_ns = min_ns;
+  s.max_ns = max_ns;
+  s.mean_ns = sum_ns / static_cast<double>(n);
+  s.sd_ns = std::sqrt(std::max(0.0, sum_sq_ns2 / static_cast<double>(n) - s.mean_ns * s.mean_ns));
+  return s;
+}
+
+void EmulatedCell::receiveRouted(std::size_t sent, Nanoseconds cycle_wall_ns) noexcept {
+  routed_.clear();
+  routed_at_ns_.clear();
+  route_counters_.sent += sent;
+  const bool timed = clock_.timeScale() > 0.0;
+  // The wait is on the real link: the steady clock, whatever wall clock the simulation follows.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::nanoseconds(kRouteWaitNs);
+  // Reads what has arrived; waits while fewer triggers have been read than sent, up to the deadline.
+  while (routed_.size() < routed_.capacity()) {
+    const std::optional<TriggerEvent> trigger = route_input_->receive();
+    if (!trigger) {
+      if (route_counters_.received >= route_counters_.sent) break;
+      if (std::chrono::steady_clock::now() >= deadline) {
+        route_counters_.missing += route_counters_.sent - route_counters_.received;
+        route_counters_.received = route_counters_.sent;  // a straggler is counted again when it comes
+        break;
+      }
+      std::this_thread::yield();
+      continue;
+    }
+    const Nanoseconds at_ns = timed ? clock_.scaledWallNs() : 0;
+    routed_.push_back(*trigger);
+    routed_at_ns_.push_back(at_ns);
+    ++route_counters_.received;
+    if (timed) {
+      route_latency_.add(at_ns - trigger->t_ns);
+      route_lateness_.add(cycle_wall_ns - trigger->t_ns);
+      route_link_.add(at_ns - cycle_wall_ns);
+    }
+  }
 }
 
 Nanoseconds EmulatedCell::now() {

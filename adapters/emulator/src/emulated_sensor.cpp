@@ -113,15 +113,19 @@ class EmulatedSensor::Impl {
   }
 
   void step(Nanoseconds t0, Nanoseconds t1, const LinkState& at_t0, const LinkState& at_t1,
-            std::span<const TriggerEvent> triggers) noexcept {
-    // 1. The trigger packets of this cycle leave for the sensor PC.
+            std::span<const TriggerEvent> triggers, std::span<const Nanoseconds> arrivals) noexcept {
+    // 1. The trigger packets of this cycle leave for the sensor PC (or, on a real link followed on
+    //    the wall clock, have reached its socket).
     const EmulatedSensorTiming& t = config_.timing;
-    for (const TriggerEvent& e : triggers) {
+    for (std::size_t i = 0; i < triggers.size(); ++i) {
+      const TriggerEvent& e = triggers[i];
       Incoming in;
       in.index = e.index;
       in.t_trigger_ns = e.t_ns;
-      in.t_arrival_ns = e.t_ns + fixed_ns_ +
-                        msToNs(timing_rng_.uniform(t.network_latency_min_ms, t.network_latency_max_ms));
+      in.t_arrival_ns =
+          i < arrivals.size()
+              ? std::max(arrivals[i], e.t_ns) + fixed_ns_
+              : e.t_ns + fixed_ns_ + msToNs(timing_rng_.uniform(t.network_latency_min_ms, t.network_latency_max_ms));
       in.t_notice_ns = nextPoll(in.t_arrival_ns);
       const auto at =
           std::upper_bound(incoming_.begin(), incoming_.end(), in, [](const Incoming& a, const Incoming& b) {
@@ -294,9 +298,9 @@ std::optional<SensorMode> EmulatedSensor::mode() const {
   return impl_->runtime().mode();
 }
 
-void EmulatedSensor::step(Nanoseconds t0_ns, Nanoseconds t1_ns, const LinkState& at_t0,
-                          const LinkState& at_t1, std::span<const TriggerEvent> triggers) noexcept {
-  impl_->step(t0_ns, t1_ns, at_t0, at_t1, triggers);
+void EmulatedSensor::step(Nanoseconds t0_ns, Nanoseconds t1_ns, const LinkState& at_t0, const LinkState& at_t1,
+                          std::span<const TriggerEvent> triggers, std::span<const Nanoseconds> arrivals) noexcept {
+  impl_->step(t0_ns, t1_ns, at_t0, at_t1, triggers, arrivals);
 }
 
 std::span<const AcquisitionTruth> EmulatedSensor::acquisitions() noexcept { return impl_->inspector().acquisitions(); }

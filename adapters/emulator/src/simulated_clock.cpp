@@ -31,6 +31,11 @@ std::uint64_t SimulatedClock::cyclesBehind() noexcept {
   return static_cast<std::uint64_t>(due) - cycle_;
 }
 
+Nanoseconds SimulatedClock::scaledWallNs() noexcept {
+  if (time_scale_ == 0.0) return now();
+  return static_cast<Nanoseconds>(std::llround(static_cast<double>(wall_->now() - wall_start_ns_) * time_scale_));
+}
+
 void SimulatedClock::paceNextCycle() noexcept {
   if (time_scale_ == 0.0) return;
   const double next_ns = static_cast<double>(now() + cycle_ns_);

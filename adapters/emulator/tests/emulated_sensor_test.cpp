@@ -1,6 +1,7 @@
 // emulated_sensor_test.cpp — EmulatedSensor: the timing of thesis 6.5.1 (ΔT 4.9 ms, jitter 0.6 ms),
 // one result per trigger with its index, skipped triggers when triggered too fast, free-running,
-// start and stop, determinism, and the features of the laser-line model at the actual pose.
+// start and stop, determinism, the features of the laser-line model at the actual pose, and the
+// triggers routed through a link (the same results in lockstep; a lost one missing).
 #include "rlw/emulator/emulated_sensor.hpp"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <iterator>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -23,6 +25,30 @@ namespace rlw::test {
 namespace {
 
 double ms(Nanoseconds t) { return static_cast<double>(t) / 1e6; }
+
+// A trigger link in memory (EmulatedCell::routeTriggers): what is sent can be read at once, in
+// order, from a fixed ring (no allocation); the trigger with index `lose`, if any, is lost.
+class MemoryTriggerLink final : public ITriggerOutput, public ITriggerInput {
+ public:
+  explicit MemoryTriggerLink(std::optional<std::uint64_t> lose = std::nullopt) : lose_(lose) {}
+  void send(const TriggerEvent& trigger) noexcept override {
+    if (lose_ && trigger.index == *lose_) return;
+    ring_[(head_ + size_++) % ring_.size()] = trigger;
+  }
+  std::optional<TriggerEvent> receive() noexcept override {
+    if (size_ == 0) return std::nullopt;
+    const TriggerEvent t = ring_[head_];
+    head_ = (head_ + 1) % ring_.size();
+    --size_;
+    return t;
+  }
+
+ private:
+  std::optional<std::uint64_t> lose_;
+  std::array<TriggerEvent, 64> ring_{};
+  std::size_t head_ = 0;
+  std::size_t size_ = 0;
+};
 
 TEST(Sensor, InfoNamesTheEmulatorAndItsSpec) {
   auto cell = makeCell();
@@ -248,6 +274,57 @@ TEST(Sensor, TheSameSeedGivesTheSameResultsAnotherSeedOtherNoise) {
   EXPECT_GT(timing_differs, a.results.size() / 2);
 }
 
+// Routed through a link in lockstep, the triggers still take the cell's model of their way: every
+// result, its time and its image are those of the cell without the route, bit for bit.
+TEST(Sensor, TriggersRoutedThroughALinkGiveTheSameResultsInLockstep) {
+  const auto run = [](MemoryTriggerLink* link, TriggerRouteCounters* counters) {
+    EmulatedCellConfig config;
+    config.seed = 3;
+    auto cell = makeCell(config);
+    if (link != nullptr) cell->routeTriggers(*link, *link);
+    moveSensorOverSeam(*cell);
+    SensorRun r = runSensor(*cell, 200.0, 500'000'000);
+    if (counters != nullptr) *counters = cell->triggerRouteCounters();
+    return r;
+  };
+  const SensorRun plain = run(nullptr, nullptr);
+  MemoryTriggerLink link;
+  TriggerRouteCounters counters;
+  const SensorRun routed = run(&link, &counters);
+  ASSERT_GT(plain.results.size(), 90U);
+  ASSERT_EQ(plain.results.size(), routed.results.size());
+  ASSERT_EQ(plain.truth.size(), routed.truth.size());
+  for (std::size_t i = 0; i < plain.results.size(); ++i) {
+    EXPECT_EQ(plain.results[i].trigger_index, routed.results[i].trigger_index);
+    EXPECT_EQ(plain.results[i].t_received_ns, routed.results[i].t_received_ns);
+    EXPECT_EQ(plain.results[i].features.sy_mm, routed.results[i].features.sy_mm);
+    EXPECT_EQ(plain.truth[i].t_acquisition_ns, routed.truth[i].t_acquisition_ns);
+  }
+  EXPECT_EQ(counters.sent, plain.triggers.size());
+  EXPECT_EQ(counters.received, plain.triggers.size());
+  EXPECT_EQ(counters.missing, 0U);
+  EXPECT_EQ(counters.latency.max_ns, 0);  // lockstep: the model's times, no readings timed
+}
+
+// A trigger the link loses is waited for (EmulatedCell::kRouteWaitNs), counted missing, and
+// starts no image: no result carries its index, every other trigger's does.
+TEST(Sensor, ATriggerLostOnTheLinkIsMissingAndStartsNoImage) {
+  auto cell = makeCell();
+  MemoryTriggerLink link(10);
+  cell->routeTriggers(link, link);
+  moveSensorOverSeam(*cell);
+  const SensorRun run = runSensor(*cell, 200.0, 200'000'000);
+  const TriggerRouteCounters counters = cell->triggerRouteCounters();
+  ASSERT_GT(run.triggers.size(), 30U);
+  EXPECT_EQ(counters.sent, run.triggers.size());
+  EXPECT_EQ(counters.missing, 1U);
+  std::set<std::uint64_t> indices;
+  for (const SensorResult& r : run.results) indices.insert(r.trigger_index);
+  EXPECT_EQ(indices.count(10), 0U);
+  EXPECT_EQ(indices.size(), run.triggers.size() - 1);
+  EXPECT_EQ(run.counters.triggers_received, run.triggers.size() - 1);
+}
+
 // Ideal mode: every result is the laser-line model at the pose the truth says the sensor had, and
 // that pose is where the actual model puts the sensor tool on the links of the arm.
 TEST(Sensor, IdealFeaturesAreTheModelAtTheActualPose) {
@@ -388,8 +465,11 @@ TEST(Sensor, SendsTheProfileWhenAsked) {
   for (const SensorResult& r : without.results) EXPECT_TRUE(r.profile_mm.empty());
 }
 
-TEST(Sensor, TheCycleDoesNotAllocateWhileTheSensorRuns) {
+void expectTheCycleAllocatesNothing(bool routed) {
+  SCOPED_TRACE(routed ? "triggers routed through a link" : "triggers inside the cell");
   auto cell = makeCell();
+  MemoryTriggerLink link;
+  if (routed) cell->routeTriggers(link, link);
   const MotionExperiment line = MotionExperiment::make(MotionExperimentKind::kLine);
   ASSERT_TRUE(cell->robot().enablePower().ok());
   ASSERT_TRUE(cell->robot().moveJ(line.locations.front().T_F_T, line.tool, line.frame, JointMotion{}).ok());
@@ -416,6 +496,11 @@ TEST(Sensor, TheCycleDoesNotAllocateWhileTheSensorRuns) {
   }
   EXPECT_EQ(allocations.count(), 0U);
   EXPECT_GE(received, 199U);
+}
+
+TEST(Sensor, TheCycleDoesNotAllocateWhileTheSensorRuns) {
+  expectTheCycleAllocatesNothing(false);
+  expectTheCycleAllocatesNothing(true);
 }
 
 }  // namespace

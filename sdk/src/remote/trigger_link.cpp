@@ -23,16 +23,29 @@ std::string encodeTriggerDatagram(const TriggerEvent& trigger) {
   return d.SerializeAsString();
 }
 
-Result<TriggerEvent> decodeTriggerDatagram(std::span<const std::uint8_t> datagram) {
+namespace {
+
+// The datagram's trigger, without allocating (its fields are scalars); nullopt for bytes that are
+// not one or for another major version (`major` then holds it).
+std::optional<TriggerEvent> parseTrigger(std::span<const std::uint8_t> datagram, std::uint32_t& major) noexcept {
   wire::TriggerDatagram d;
-  if (datagram.empty() || !d.ParseFromArray(datagram.data(), static_cast<int>(datagram.size()))) {
+  major = kProtocolVersion.major;
+  if (datagram.empty() || !d.ParseFromArray(datagram.data(), static_cast<int>(datagram.size()))) return std::nullopt;
+  major = d.protocol_major();
+  if (major != kProtocolVersion.major) return std::nullopt;
+  return TriggerEvent{d.index(), d.t_ns()};
+}
+
+}  // namespace
+
+Result<TriggerEvent> decodeTriggerDatagram(std::span<const std::uint8_t> datagram) {
+  std::uint32_t major = 0;
+  if (const std::optional<TriggerEvent> t = parseTrigger(datagram, major)) return *t;
+  if (major == kProtocolVersion.major) {
     return Error::format(ErrorKind::kParse, "a datagram of {} bytes that is not a trigger", datagram.size());
   }
-  if (d.protocol_major() != kProtocolVersion.major) {
-    return Error::format(ErrorKind::kUnsupported, "a trigger of RLW protocol {}, this receiver speaks {}",
-                         d.protocol_major(), kProtocolVersion.toString());
-  }
-  return TriggerEvent{d.index(), d.t_ns()};
+  return Error::format(ErrorKind::kUnsupported, "a trigger of RLW protocol {}, this receiver speaks {}", major,
+                       kProtocolVersion.toString());
 }
 
 struct TriggerSender::Impl {
@@ -87,6 +100,7 @@ struct TriggerReceiver::Impl {
   asio::io_context io;
   udp::socket socket{io};
   std::uint64_t malformed = 0;
+  std::uint64_t errors = 0;
   std::array<std::uint8_t, 2048> buffer{};
 };
 
@@ -101,6 +115,8 @@ Result<std::unique_ptr<TriggerReceiver>> TriggerReceiver::open(std::string_view 
   const udp::endpoint endpoint(address, port);
   impl->socket.open(endpoint.protocol(), ec);
   if (!ec) impl->socket.bind(endpoint, ec);
+  // Synchronous reads (poll) return at once; the asynchronous ones of receive() are not affected.
+  if (!ec) impl->socket.non_blocking(true, ec);
   if (ec) return Error::format(ErrorKind::kIo, "cannot listen for triggers on {} port {}: {}", host, port, ec.message());
   return std::unique_ptr<TriggerReceiver>(new TriggerReceiver(std::move(impl)));
 }
@@ -111,6 +127,26 @@ std::uint16_t TriggerReceiver::port() const noexcept {
 }
 
 std::uint64_t TriggerReceiver::malformed() const noexcept { return impl_->malformed; }
+std::uint64_t TriggerReceiver::errors() const noexcept { return impl_->errors; }
+
+std::optional<TriggerEvent> TriggerReceiver::poll() noexcept {
+  Impl& impl = *impl_;
+  for (;;) {
+    asio::error_code ec;
+    udp::endpoint from;
+    const std::size_t size = impl.socket.receive_from(asio::buffer(impl.buffer), from, 0, ec);
+    if (ec == asio::error::would_block || ec == asio::error::try_again) return std::nullopt;
+    if (ec) {
+      ++impl.errors;
+      return std::nullopt;
+    }
+    std::uint32_t major = 0;
+    if (const std::optional<TriggerEvent> t = parseTrigger(std::span<const std::uint8_t>(impl.buffer.data(), size), major)) {
+      return t;
+    }
+    ++impl.malformed;
+  }
+}
 
 Result<std::optional<TriggerEvent>> TriggerReceiver::receive(std::chrono::milliseconds timeout) {
   Impl& impl = *impl_;
@@ -137,8 +173,9 @@ Result<std::optional<TriggerEvent>> TriggerReceiver::receive(std::chrono::millis
       return std::optional<TriggerEvent>();
     }
     if (result) return Error::format(ErrorKind::kIo, "receiving a trigger failed: {}", result.message());
-    const Result<TriggerEvent> trigger = decodeTriggerDatagram(std::span<const std::uint8_t>(impl.buffer.data(), size));
-    if (trigger.ok()) return std::optional<TriggerEvent>(*trigger);
+    std::uint32_t major = 0;
+    const std::optional<TriggerEvent> trigger = parseTrigger(std::span<const std::uint8_t>(impl.buffer.data(), size), major);
+    if (trigger) return trigger;
     ++impl.malformed;
   }
 }

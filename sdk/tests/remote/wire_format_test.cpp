@@ -5,6 +5,11 @@
 #include <cstring>
 #include <limits>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "frame_codec.hpp"
@@ -15,6 +20,7 @@
 #include "rlw/emulator/emulated_cell_config.hpp"
 #include "rlw/emulator/emulated_joint_port.hpp"
 #include "rlw/remote/trigger_link.hpp"
+#include "rlw/remote/udp_trigger_input.hpp"
 #include "rlw/remote/udp_trigger_output.hpp"
 #include "wire_convert.hpp"
 
@@ -344,6 +350,54 @@ TEST(TriggerDatagrams, TheControllerRuntimeSendsThemFromItsCycleWithoutAllocatin
     EXPECT_EQ((*got)->index, i);
     EXPECT_EQ((*got)->t_ns, 1'000'000 + static_cast<Nanoseconds>(i) * 5'000'000);
   }
+}
+
+// The sensor PC's end: a poll returns at once when nothing waits, skips and counts a datagram that
+// is not a trigger (protobuf's parser may allocate for its unknown bytes: read before the count),
+// and reads the triggers in order without allocating.
+TEST(TriggerDatagrams, ASensorPcPollsThemWithoutBlockingOrAllocating) {
+  Result<std::unique_ptr<UdpTriggerInput>> input = UdpTriggerInput::open("127.0.0.1", 0);
+  ASSERT_TRUE(input.ok()) << input.error().describe();
+  Result<std::unique_ptr<UdpTriggerOutput>> output =
+      UdpTriggerOutput::open("127.0.0.1:" + std::to_string((*input)->port()));
+  ASSERT_TRUE(output.ok()) << output.error().describe();
+  ITriggerInput& in = **input;
+  EXPECT_FALSE(in.receive().has_value());  // nothing sent yet: at once, no wait
+  {
+    // Not a trigger, from another socket to the same port.
+    const int raw = ::socket(AF_INET, SOCK_DGRAM, 0);
+    ASSERT_GE(raw, 0);
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = htons((*input)->port());
+    to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const char bytes[] = "\xff\xff\xff";
+    EXPECT_EQ(::sendto(raw, bytes, 3, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to), 3);
+    ::close(raw);
+  }
+  (*output)->send(TriggerEvent{7, 35'000'000});
+  (*output)->send(TriggerEvent{8, 40'000'000});
+  (*output)->send(TriggerEvent{9, 45'000'000});
+  std::vector<TriggerEvent> got;
+  got.reserve(8);
+  std::optional<TriggerEvent> first;
+  for (int spin = 0; spin < 2'000'000 && !first; ++spin) first = in.receive();  // loopback: at once
+  ASSERT_TRUE(first.has_value());
+  got.push_back(*first);
+  const ::rlw::test::AllocationCounter allocations;
+  for (int spin = 0; spin < 2'000'000 && got.size() < 3; ++spin) {
+    if (const std::optional<TriggerEvent> t = in.receive()) got.push_back(*t);
+  }
+  EXPECT_FALSE(in.receive().has_value());
+  EXPECT_EQ(allocations.count(), 0U);
+  ASSERT_EQ(got.size(), 3U);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(got[i].index, 7 + i);
+    EXPECT_EQ(got[i].t_ns, 35'000'000 + static_cast<Nanoseconds>(i) * 5'000'000);
+  }
+  EXPECT_EQ((*input)->received(), 3U);
+  EXPECT_EQ((*input)->malformed(), 1U);
+  EXPECT_EQ((*input)->errors(), 0U);
 }
 
 }  // namespace

@@ -48,7 +48,13 @@ class TriggerReceiver {
   /// The next trigger, waiting at most `timeout`: nullopt when none came. Datagrams that are not
   /// triggers are skipped and counted (malformed()).
   Result<std::optional<TriggerEvent>> receive(std::chrono::milliseconds timeout);
+  /// The next trigger already waiting, without blocking (and without allocating, but for a
+  /// datagram that is not a trigger): nullopt when none is.
+  /// Datagrams that are not triggers are skipped and counted (malformed()), errors of the socket
+  /// counted (errors()).
+  std::optional<TriggerEvent> poll() noexcept;
   std::uint64_t malformed() const noexcept;
+  std::uint64_t errors() const noexcept;
 
   struct Impl;
 

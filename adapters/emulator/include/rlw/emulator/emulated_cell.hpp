@@ -22,6 +22,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "rlw/core/result.hpp"
 #include "rlw/emulator/acquisition_truth.hpp"
@@ -30,8 +31,11 @@
 #include "rlw/emulator/emulated_robot.hpp"
 #include "rlw/emulator/emulated_sensor.hpp"
 #include "rlw/emulator/simulated_clock.hpp"
+#include "rlw/emulator/trigger_route_counters.hpp"
 #include "rlw/emulator/wall_clock.hpp"
 #include "rlw/emulator/weld_sample.hpp"
+#include "rlw/controller/i_trigger_input.hpp"
+#include "rlw/controller/i_trigger_output.hpp"
 #include "rlw/interfaces/i_clock.hpp"
 #include "rlw/kinematics/actual_robot_model.hpp"
 
@@ -60,6 +64,21 @@ class EmulatedCell final : public IClock {
   /// boundary at or after it), pacing against the wall clock at a positive time_scale.
   /// kInvalidArgument for a time more than an hour ahead.
   Status sleepUntil(Nanoseconds t_ns) override;
+
+  /// How long, of real (steady-clock) time, a cycle waits for the triggers it sent through a route.
+  static constexpr Nanoseconds kRouteWaitNs = 200'000'000;
+  /// Routes the triggers through a real link, from the next cycle on: every trigger the controller
+  /// runtime sends also leaves through `output` (UdpTriggerOutput: a datagram on a socket), and the
+  /// sensor PC reads its triggers from `input` (UdpTriggerInput) instead of taking them inside the
+  /// cell. Each cycle waits, up to kRouteWaitNs of real (steady-clock) time, until as many triggers as were sent
+  /// have been read (TriggerRouteCounters::missing counts the rest). At time_scale 0 the datagram's
+  /// way is then still the cell's model (fixed latency, network, the sensor's poll: every figure
+  /// is that of the cell without the route, bit for bit); at a positive time_scale a trigger
+  /// arrives at the sensor PC when it is read, on the scaled wall clock, plus the fixed latency
+  /// (controller output and encoder timing): the network's part is the real link's. Both must
+  /// outlive the cell; routing again replaces the route.
+  void routeTriggers(ITriggerOutput& output, ITriggerInput& input);
+  TriggerRouteCounters triggerRouteCounters();
 
   // Test hooks: the world around the controller.
   /// Engages the emergency stop: the robot stops on its emergency ramp, then its power drops; the
@@ -99,6 +118,20 @@ class EmulatedCell final : public IClock {
   void catchUp() noexcept;
   /// One controller cycle of every part.
   void step() noexcept;
+  /// The triggers of a cycle through the route: into routed_ (and their readings, routed_at_ns_);
+  /// `cycle_wall_ns`: the scaled wall clock when the cycle began.
+  void receiveRouted(std::size_t sent, Nanoseconds cycle_wall_ns) noexcept;
+
+  // Sums of a duration over the triggers received (TriggerRouteCounters::Spread).
+  struct SpreadSums {
+    std::uint64_t n = 0;
+    Nanoseconds min_ns = 0;
+    Nanoseconds max_ns = 0;
+    double sum_ns = 0.0;
+    double sum_sq_ns2 = 0.0;
+    void add(Nanoseconds d_ns) noexcept;
+    TriggerRouteCounters::Spread spread() const noexcept;
+  };
 
   EmulatedCellConfig config_;
   ActualRobotModel actual_;
@@ -108,6 +141,14 @@ class EmulatedCell final : public IClock {
   std::unique_ptr<EmulatedSensor> sensor_;
   bool door_closed_;
   bool emergency_stop_ = false;
+
+  ITriggerInput* route_input_ = nullptr;
+  std::vector<TriggerEvent> routed_;     ///< a cycle's triggers read from the route (reserved once)
+  std::vector<Nanoseconds> routed_at_ns_;  ///< when each was read, on the scaled wall clock
+  TriggerRouteCounters route_counters_;
+  SpreadSums route_latency_;
+  SpreadSums route_lateness_;
+  SpreadSums route_link_;
 };
 
 }  // namespace rlw

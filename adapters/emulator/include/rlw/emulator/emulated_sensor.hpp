@@ -92,8 +92,11 @@ class EmulatedSensor final : public ISensor {
   /// The link angles and velocities at a cycle end.
   using LinkState = EmulatedInspectorPort::LinkState;
   /// The cycle from t0 to t1: the triggers the robot sent in it, and the links at both ends.
+  /// `arrivals`, when not empty, says when each trigger reached the sensor PC's socket (a real
+  /// link followed on the wall clock, EmulatedCell::routeTriggers): the network's model is then not
+  /// drawn, the fixed latency is still added.
   void step(Nanoseconds t0_ns, Nanoseconds t1_ns, const LinkState& at_t0, const LinkState& at_t1,
-            std::span<const TriggerEvent> triggers) noexcept;
+            std::span<const TriggerEvent> triggers, std::span<const Nanoseconds> arrivals) noexcept;
   /// The truth of the last truth_capacity images, oldest first.
   std::span<const AcquisitionTruth> acquisitions() noexcept;
   void clearAcquisitions() noexcept;

@@ -38,6 +38,9 @@ class SimulatedClock {
   /// Blocks until the scaled wall clock has reached the end of the next cycle, now() + cycleNs();
   /// returns at once at time_scale 0 or when it has already.
   void paceNextCycle() noexcept;
+  /// The scaled wall clock now: (wall time since the clock was made)·s, ns, not rounded to
+  /// cycles; now() at time_scale 0.
+  Nanoseconds scaledWallNs() noexcept;
   /// One whole cycle on.
   void advance() noexcept { ++cycle_; }
 
