@@ -15,3 +15,10 @@ target_link_libraries(rlw PRIVATE rlw_cli rlw_compile_options)
 if(RLW_BUILD_TESTS AND RLW_UNIT_TESTS)
   add_subdirectory(tests)
 endif()
+# The full soak (docs/protocol.md, "Reliability"): 10 simulated minutes of trajectory streaming over
+# loopback under faults, in the optimised build; the sanitizer build soaks 30 s in rlw_tool_tests
+# (Serve.ASoak…).
+if(RLW_BUILD_TESTS AND NOT RLW_SANITIZE)
+  add_test(NAME rlw_soak COMMAND rlw soak --simulated-s 600)
+  set_tests_properties(rlw_soak PROPERTIES TIMEOUT 600 COST 30)
+endif()

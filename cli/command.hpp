@@ -79,6 +79,7 @@ extern const Command kSimTeachCommand;
 extern const Command kSimTrackCommand;
 extern const Command kSimWeldCommand;
 extern const Command kServeCommand;
+extern const Command kSoakCommand;
 extern const Command kSimCalibrateCommand;
 
 }  // namespace rlw::cli

@@ -22,7 +22,8 @@ std::span<const Command* const> commands() {
                                         &kSensorMeasureCommand, &kDemoCommand,
                                         &kConformanceCommand, &kConformanceVerifyCommand, &kSimMotionCommand,
                                         &kSimSyncCommand, &kSimSyncSweepCommand, &kSimCalibrateCommand,
-                                        &kSimTeachCommand, &kSimTrackCommand, &kSimWeldCommand, &kServeCommand};
+                                        &kSimTeachCommand, &kSimTrackCommand, &kSimWeldCommand, &kServeCommand,
+                                        &kSoakCommand};
   return kAll;
 }
 

@@ -3,7 +3,7 @@
 // the cell in process (the one run of emulator_certificate.hpp), bit for bit (lockstep); SIGTERM
 // brings a moving robot to rest; the command line's refusals; `rlw conformance` with server
 // addresses (docs/protocol.md); a CS8 controller configuration making the served robot that
-// controller (docs/adapters.md).
+// controller (docs/adapters.md); half a minute of `rlw soak` (docs/protocol.md, "Reliability").
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -294,6 +294,30 @@ TEST(Serve, AControllerConfigurationMakesTheServedRobotThatController) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("arm_model is 'rx60'; allowed: rx90, rx130"), std::string::npos) << bad.err;
   std::remove(path.c_str());
+}
+
+// The soak, short (the release build runs the full 10 minutes as the ctest rlw_soak): 30 simulated
+// seconds of trajectory streaming over loopback under faults from a seed, nothing lost or mispaired.
+TEST(Serve, ASoakOfHalfAMinuteUnderFaultsLosesNothingAndMispairsNothing) {
+  const Outcome o = runRlw({"soak", "--simulated-s", "30", "--seed", "3"});
+  ASSERT_EQ(o.code, 0) << o.err << o.out;
+  const google::protobuf::Struct r = parseJson(o.out);
+  const auto n = [&](const char* key) { return r.fields().at(key).number_value(); };
+  EXPECT_TRUE(r.fields().at("passed").bool_value());
+  EXPECT_GE(n("cycles"), 7500.0);
+  EXPECT_EQ(n("cycle_gaps"), 0.0);
+  EXPECT_EQ(n("samples_dropped"), 0.0);
+  EXPECT_GT(n("locations_accepted"), 500.0);
+  EXPECT_EQ(n("locations_passed"), n("locations_accepted"));
+  EXPECT_GE(n("owner_drops") + n("ownership_releases"), 1.0);
+  EXPECT_GE(n("bad_frame_clients"), 5.0);
+  EXPECT_EQ(n("protocol_errors"), n("bad_frame_clients"));
+  EXPECT_GT(n("slow_reader_lost_counted"), 0.0);
+  EXPECT_GT(n("placed"), 5000.0);
+  EXPECT_EQ(n("mispaired"), 0.0);
+  EXPECT_GT(n("sensor_results_lost"), 10.0);
+  EXPECT_GE(n("results_missing"), n("sensor_results_lost"));
+  EXPECT_EQ(r.fields().at("failures").list_value().values_size(), 0);
 }
 
 }  // namespace

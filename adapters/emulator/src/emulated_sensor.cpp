@@ -1,7 +1,7 @@
 // emulated_sensor.cpp — the emulated laser-line sensor: the trigger packets to the sensor PC and
 // its polling, the sensor-PC runtime over the emulated image processing, the result packets and
-// their faults, the controller's reading of them (rlw/emulator/emulated_sensor.hpp; thesis 2.4.4,
-// 3.5.2, 6.5.1).
+// their faults (an outage of the sensor PC among them), the controller's reading of them
+// (rlw/emulator/emulated_sensor.hpp; thesis 2.4.4, 3.5.2, 6.5.1).
 #include "rlw/emulator/emulated_sensor.hpp"
 
 #include <algorithm>
@@ -71,6 +71,7 @@ class EmulatedSensor::Impl {
       : config_(config.sensor),
         timing_rng_(streamSeed(config.seed, emulator_detail::kTimingStream)),
         fault_rng_(streamSeed(config.seed, emulator_detail::kFaultStream)),
+        outage_rng_(streamSeed(config.seed, emulator_detail::kOutageStream)),
         inspector_(config, actual, timing_rng_) {
     const EmulatedSensorTiming& t = config_.timing;
     const double clock_rate = 1.0 + t.clock_drift_ppm * 1e-6;  // sensor seconds per controller second
@@ -80,6 +81,10 @@ class EmulatedSensor::Impl {
     result_latency_ns_ = msToNs(t.result_latency_ms);
     late_extra_ns_ = msToNs(config_.faults.late_extra_ms);
     reorder_hold_ns_ = msToNs(EmulatedSensorFaults::kReorderHoldMs);
+    outage_start_ns_ = msToNs(config_.faults.outage_start_ms);
+    outage_ns_ = msToNs(config_.faults.outage_ms);
+    outage_period_ns_ = msToNs(config_.faults.outage_period_ms);
+    outage_late_ns_ = msToNs(config_.faults.outage_late_ms);
 
     SensorPcConfig runtime_config;
     runtime_config.adapter_name = "emulator";
@@ -96,7 +101,7 @@ class EmulatedSensor::Impl {
     network_.reserve(
         roomFor(kMaxTriggerRateHz, t.result_latency_ms + (f.late_fraction > 0.0 ? f.late_extra_ms : 0.0) +
                                        (f.reorder_fraction > 0.0 ? EmulatedSensorFaults::kReorderHoldMs : 0.0) +
-                                       cycle_ms));
+                                       (f.outage_ms > 0.0 ? f.outage_ms + f.outage_late_ms : 0.0) + cycle_ms));
     sent_.resize(kSendBatch);
     results_.resize(config_.result_capacity);
   }
@@ -197,6 +202,21 @@ class EmulatedSensor::Impl {
       ++counters_.lost;
       return;
     }
+    if (const std::optional<Nanoseconds> end = outageEnd(result.t_received_ns)) {
+      // The sensor PC does not answer: the result is lost, or sent once it answers again, late.
+      ++counters_.withheld;
+      if (!outage_rng_.bernoulli(f.outage_late_fraction)) {
+        ++counters_.lost;
+        return;
+      }
+      ++counters_.late;
+      Packet packet;
+      packet.t_ns = *end + outage_late_ns_ + result_latency_ns_;
+      packet.result = std::move(result);
+      packet.seq = next_seq_++;
+      insertOrdered(network_, std::move(packet));
+      return;
+    }
     Packet packet;
     packet.t_ns = result.t_received_ns + result_latency_ns_;
     packet.result = std::move(result);
@@ -225,6 +245,15 @@ class EmulatedSensor::Impl {
     insertOrdered(network_, std::move(packet));
   }
 
+  // The end of the outage a result ready at `t_ns` falls in; nullopt when the sensor PC answers.
+  std::optional<Nanoseconds> outageEnd(Nanoseconds t_ns) const noexcept {
+    if (outage_ns_ <= 0 || t_ns < outage_start_ns_) return std::nullopt;
+    Nanoseconds begin = outage_start_ns_;
+    if (outage_period_ns_ > 0) begin += (t_ns - outage_start_ns_) / outage_period_ns_ * outage_period_ns_;
+    if (t_ns >= begin + outage_ns_) return std::nullopt;
+    return begin + outage_ns_;
+  }
+
   void receive(SensorResult&& result, Nanoseconds t_cycle_ns) noexcept {
     result.t_received_ns = t_cycle_ns;
     if (results_size_ == results_.size()) {
@@ -239,6 +268,7 @@ class EmulatedSensor::Impl {
   EmulatedSensorConfig config_;
   Random timing_rng_;
   Random fault_rng_;
+  Random outage_rng_;
   EmulatedInspectorPort inspector_;
   std::unique_ptr<SensorPcRuntime> runtime_;
 
@@ -248,6 +278,10 @@ class EmulatedSensor::Impl {
   Nanoseconds result_latency_ns_ = 0;
   Nanoseconds late_extra_ns_ = 0;
   Nanoseconds reorder_hold_ns_ = 0;
+  Nanoseconds outage_start_ns_ = 0;
+  Nanoseconds outage_ns_ = 0;
+  Nanoseconds outage_period_ns_ = 0;
+  Nanoseconds outage_late_ns_ = 0;
 
   std::vector<Incoming> incoming_;  ///< ordered by the poll that sees them
   std::vector<SensorResult> sent_;  ///< reused: the runtime's results of a cycle

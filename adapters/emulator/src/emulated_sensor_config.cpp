@@ -88,6 +88,17 @@ Status EmulatedSensorFaults::validate() const noexcept {
   if (Status s = inRange(kFaults, "late_fraction", late_fraction, 0.0, 1.0, ""); !s) return s;
   if (Status s = inRange(kFaults, "late_extra_ms", late_extra_ms, 0.0, 10000.0, "ms"); !s) return s;
   if (Status s = inRange(kFaults, "reorder_fraction", reorder_fraction, 0.0, 1.0, ""); !s) return s;
+  if (Status s = inRange(kFaults, "outage_start_ms", outage_start_ms, 0.0, 1e9, "ms"); !s) return s;
+  if (Status s = inRange(kFaults, "outage_ms", outage_ms, 0.0, 600000.0, "ms"); !s) return s;
+  if (Status s = inRange(kFaults, "outage_late_fraction", outage_late_fraction, 0.0, 1.0, ""); !s) return s;
+  if (Status s = inRange(kFaults, "outage_late_ms", outage_late_ms, 0.0, 10000.0, "ms"); !s) return s;
+  if (Status s = inRange(kFaults, "outage_period_ms", outage_period_ms, 0.0, 1e9, "ms"); !s) return s;
+  if (outage_period_ms > 0.0 && outage_period_ms <= outage_ms + outage_late_ms) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "{}: outage_period_ms {} must be 0 (one outage) or more than outage_ms + outage_late_ms "
+                         "({} ms): an outage's late results come before the next outage",
+                         kFaults, outage_period_ms, outage_ms + outage_late_ms);
+  }
   return {};
 }
 

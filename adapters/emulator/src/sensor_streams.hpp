@@ -17,6 +17,7 @@ inline constexpr std::uint64_t kTimingStream = 1;
 inline constexpr std::uint64_t kNoiseStream = 2;
 inline constexpr std::uint64_t kFaultStream = 3;
 inline constexpr std::uint64_t kProfileStream = 4;
+inline constexpr std::uint64_t kOutageStream = 5;
 
 // splitmix64 of the seed and a stream tag: seeds far apart from each other and from the seed itself
 // (which the encoders use).

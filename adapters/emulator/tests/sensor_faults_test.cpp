@@ -1,5 +1,5 @@
 // sensor_faults_test.cpp — the emulated sensor's network faults: lost, late and reordered result
-// packets, and the result ring's overflow (rlw/emulator/emulated_sensor_config.hpp).
+// packets, a sensor PC that stops answering for a while, and the result ring's overflow (rlw/emulator/emulated_sensor_config.hpp).
 #include <algorithm>
 #include <map>
 #include <set>
@@ -85,6 +85,63 @@ TEST(SensorFaults, AReorderedResultArrivesRightAfterTheNextOne) {
     EXPECT_EQ(held.t_received_ns, next.t_received_ns) << "delivered together with it";
   }
   EXPECT_EQ(swaps, run.counters.reordered);
+}
+
+// The sensor PC stops answering from 1 s to 1.5 s: nothing arrives from it meanwhile; of the 100
+// results it makes, about 30 % come 100 ms after it answers again — after newer ones — and the rest
+// are lost, counted. The same seed withholds the same results.
+TEST(SensorFaults, AnOutageWithholdsItsResultsSomeArriveLateAfterNewerOnesTheRestAreLost) {
+  EmulatedCellConfig config;
+  config.sensor.faults.outage_start_ms = 1000.0;
+  config.sensor.faults.outage_ms = 500.0;
+  config.sensor.faults.outage_late_fraction = 0.3;
+  config.sensor.faults.outage_late_ms = 100.0;
+  const auto once = [&] {
+    auto cell = makeCell(config);
+    return runSensor(*cell, 200.0, 3'000'000'000);
+  };
+  const SensorRun run = once();
+  ASSERT_GE(run.triggers.size(), 590U);
+  const std::map<std::uint64_t, AcquisitionTruth> truth = truthByIndex(run);
+  const Nanoseconds outage_end = 1'500'000'000;
+  std::set<std::uint64_t> received;
+  std::size_t late = 0;
+  std::uint64_t newest = 0;  // the highest index received so far
+  for (const SensorResult& r : run.results) {
+    received.insert(r.trigger_index);
+    const Nanoseconds t_trigger = truth.at(r.trigger_index).t_trigger_ns;
+    // Nothing from the sensor PC while it does not answer (after what it sent before, ~10 ms).
+    EXPECT_FALSE(r.t_received_ns > 1'012'000'000 && r.t_received_ns < outage_end) << r.trigger_index;
+    if (r.t_received_ns >= outage_end + 100'000'000 && t_trigger < outage_end) {
+      ++late;  // made in the outage: at the first read of the socket 100 ms after it, behind newer ones
+      EXPECT_LT(r.t_received_ns, outage_end + 104'200'000) << r.trigger_index;
+      EXPECT_GE(t_trigger, 990'000'000) << r.trigger_index;
+      EXPECT_LT(r.trigger_index, newest) << r.trigger_index;
+    }
+    newest = std::max(newest, r.trigger_index);
+  }
+  EXPECT_GE(run.counters.withheld, 95U);
+  EXPECT_LE(run.counters.withheld, 105U);
+  EXPECT_EQ(late, run.counters.late);
+  EXPECT_NEAR(static_cast<double>(late) / static_cast<double>(run.counters.withheld), 0.3, 0.14);  // 3σ of 100 draws
+  EXPECT_EQ(run.counters.lost, run.counters.withheld - late);
+  EXPECT_EQ(run.results.size() + run.counters.lost, run.triggers.size());
+  std::size_t missing = 0;
+  for (const TriggerEvent& e : run.triggers) missing += received.count(e.index) == 0 ? 1U : 0U;
+  EXPECT_EQ(missing, run.counters.lost);
+  // Deterministic by seed.
+  const SensorRun again = once();
+  ASSERT_EQ(again.results.size(), run.results.size());
+  for (std::size_t i = 0; i < run.results.size(); ++i) {
+    EXPECT_EQ(again.results[i].trigger_index, run.results[i].trigger_index);
+    EXPECT_EQ(again.results[i].t_received_ns, run.results[i].t_received_ns);
+  }
+  // Outages that would overlap their own late results are refused.
+  EmulatedCellConfig overlapping = config;
+  overlapping.sensor.faults.outage_period_ms = 550.0;
+  const Status refused = overlapping.sensor.validate();
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message().find("outage_period_ms 550"), std::string_view::npos) << refused.error().message();
 }
 
 TEST(SensorFaults, AFullRingDropsTheOldestAndCountsThem) {

@@ -140,6 +140,7 @@ void ServerCore::receive(ConnectionId id, std::span<const std::uint8_t> bytes, W
   Connection& c = *it->second;
   c.last_input_ns = now;
   c.decoder.append(bytes);
+  stats_.input_bytes_peak = std::max<std::uint64_t>(stats_.input_bytes_peak, c.decoder.buffered());
   process(c, now);
 }
 
@@ -301,6 +302,7 @@ void ServerCore::send(Connection& c, wire::Reply& reply) {
           *reply.mutable_error());
   }
   appendFrame(reply, c.output);
+  stats_.output_bytes_peak = std::max<std::uint64_t>(stats_.output_bytes_peak, c.output.size());
   markDirty(c);
 }
 

@@ -56,10 +56,12 @@ void Synchroniser::addTrigger(const TriggerEvent& event) noexcept { triggers_.re
 
 void Synchroniser::addResult(const SensorResult& result) noexcept {
   if (result.skipped) {
+    triggers_.answer(result.trigger_index);  // not missing, and a real result may still take it
     drop(SyncDropReason::kSkipped);
     return;
   }
   if (pending_size_ == pending_.size()) {
+    triggers_.answer(pending_[pending_head_].trigger_index);  // it came: dropped, not missing
     drop(SyncDropReason::kWaitedTooLong);
     pending_head_ = (pending_head_ + 1) % pending_.size();
     --pending_size_;
@@ -82,7 +84,10 @@ Synchroniser::Attempt Synchroniser::attempt(const Pending& result, SeamObservati
     case BracketOutcome::kFound: break;
     case BracketOutcome::kTooLate:
     case BracketOutcome::kEmpty: return Attempt::kNotYet;
-    case BracketOutcome::kTooEarly: drop(SyncDropReason::kSamplesGone); return Attempt::kDropped;
+    case BracketOutcome::kTooEarly:
+      triggers_.answer(result.trigger_index);
+      drop(SyncDropReason::kSamplesGone);
+      return Attempt::kDropped;
   }
   triggers_.take(result.trigger_index, t_trigger);
   if (!result.features.onsheet && !config_.place_offsheet) {

@@ -325,6 +325,7 @@ Result<TrackingReport> runSeamTracking(IRobot& robot, ISensor& sensor, ILaser& l
   const auto collect = [&] {
     report.tracker = tracker.counters();
     report.placed = sync->placedCount();
+    report.results_missing = sync->missingCount();
     for (std::size_t i = 0; i < kSyncDropReasonCount; ++i) {
       report.sync_dropped[i] = sync->droppedCount(static_cast<SyncDropReason>(i));
     }

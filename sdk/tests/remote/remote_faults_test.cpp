@@ -4,15 +4,21 @@
 #include <atomic>
 #include <barrier>
 #include <filesystem>
+#include <limits>
+#include <map>
 #include <thread>
 
 #include <gtest/gtest.h>
 
 #include "remote_test_support.hpp"
+#include "rlw/emulator/tracking_experiment.hpp"
 #include "rlw/job/reference_tools.hpp"
+#include "rlw/kinematics/dgm.hpp"
 #include "rlw/remote/remote_clock.hpp"
 #include "rlw/remote/remote_laser.hpp"
 #include "rlw/remote/remote_robot.hpp"
+#include "rlw/remote/remote_sensor.hpp"
+#include "rlw/tracking/thesis_seam_tracker.hpp"
 #include "tls_test_support.hpp"
 
 namespace rlw::remote::test {
@@ -185,6 +191,222 @@ TEST(RemoteFaults, AClientThatNeverReadsStallsNothing) {
   EXPECT_EQ((*owner)->status()->samples_dropped, 0U);
   EXPECT_TRUE(served->waitForLog("was not taken by the client within the write timeout"));
   flooder.join();
+}
+
+// A host streaming a trajectory into a Tool Trajectory Buffer of 16 locations, 40 locations in
+// all, topping the buffer up every 40 ms (the same appends at the same controller times in every
+// run). With `misbehave`, at every step the host also floods the buffer with appends it must refuse
+// — 20 of more locations than it has room for (kRefused), one whose last location is out of reach
+// (kUnreachable), one with a NaN (kInvalidArgument) — and an observer pipelines a burst of 10,000
+// requests (status, info, drains, appends it may not make) and reads every reply.
+struct StreamedRun {
+  std::vector<JointSample> samples;
+  std::vector<std::size_t> room;  ///< buffer room after each step's appends
+  std::size_t accepted = 0;       ///< locations the buffer took
+  std::size_t flood = 0;          ///< appends sent that must be refused
+  std::size_t refused = 0;        ///< appends refused, each with the kind expected
+  std::size_t burst_answered = 0;
+  Pose rest;
+  Pose last;
+  RobotStatus end;
+};
+
+StreamedRun streamALineWhileTheHostMisbehaves(bool misbehave) {
+  StreamedRun run;
+  EmulatedCellConfig config = EmulatedCellConfig::defaults();
+  config.motion.trajectory_capacity = 16;
+  auto served = serveEmulator(lockstepOptions(), config);
+  if (!served) return run;
+  Result<std::unique_ptr<RemoteRobot>> owner = RemoteRobot::connect(served->robotAddress());
+  EXPECT_TRUE(owner.ok());
+  if (!owner.ok()) return run;
+  RemoteRobot& robot = **owner;
+  RemoteClock clock(robot.connection());
+  const Tool tool{"laser", referenceLaserTool()};
+  EXPECT_TRUE(robot.enablePower().ok());
+  const Pose start = *robot.here(tool, Frame{});
+  std::vector<PathPoint> line;
+  for (int k = 0; k < 40; ++k) line.push_back(PathPoint{start * Pose::translation(4.0 * (k + 1), (k % 2) * 1.5, 0), {}, {}});
+  run.last = line.back().T_F_T;
+
+  constexpr int kBurst = 10'000;
+  std::optional<RawClient> burst;
+  std::thread reader;
+  if (misbehave) {
+    burst.emplace(served->robot_port);
+    EXPECT_TRUE(burst->hello().has_hello());
+    std::string frames;
+    for (int i = 0; i < kBurst; ++i) {
+      wire::Request r = request([i](wire::Request& q) {
+        switch (i % 4) {
+          case 0: q.mutable_robot_status(); break;
+          case 1: q.mutable_robot_info(); break;
+          case 2: q.mutable_robot_drain_joint_samples()->set_max_samples(64); break;
+          default: q.mutable_robot_append_trajectory(); break;  // an observer's: refused
+        }
+      });
+      r.set_id(static_cast<std::uint64_t>(i + 2));
+      frames += frameOf(r);
+    }
+    reader = std::thread([&] {
+      for (int i = 0; i < kBurst; ++i) {
+        const std::optional<wire::Reply> reply = burst->read();
+        if (!reply || reply->id() != static_cast<std::uint64_t>(i + 2)) return;
+        if ((i % 4 == 3) != (reply->has_error() && reply->error().kind() == wire::ERROR_KIND_REFUSED)) return;
+        ++run.burst_answered;
+      }
+    });
+    burst->send(frames);
+  }
+
+  std::size_t next = 8;
+  EXPECT_TRUE(robot.startTrajectory(tool, Frame{}, std::span(line).first(next)).ok());
+  run.accepted = next;
+  std::vector<JointSample> buffer(256);
+  const auto refusedAs = [&](const Status& s, ErrorKind kind) {
+    ++run.flood;
+    EXPECT_FALSE(s.ok());
+    if (!s.ok() && s.error().kind() == kind) ++run.refused;
+  };
+  for (int step = 0; step < 400; ++step) {
+    const RobotStatus before = *robot.status();
+    if (!before.moving) break;
+    if (misbehave) {
+      for (std::size_t extra = 1; extra <= 20; ++extra) {
+        std::vector<PathPoint> too_many(before.buffer_room + extra, line.back());
+        for (std::size_t i = 0; i < too_many.size(); ++i) too_many[i].T_F_T = start * Pose::translation(200.0 + static_cast<double>(i), 0, 0);
+        refusedAs(robot.appendTrajectory(too_many), ErrorKind::kRefused);  // no room, or the end has begun
+      }
+      if (!before.decelerating_to_end && before.buffer_room >= 2) {
+        std::vector<PathPoint> unreachable = {PathPoint{start * Pose::translation(300, 0, 0), {}, {}},
+                                              PathPoint{start * Pose::translation(5000, 0, 0), {}, {}}};
+        refusedAs(robot.appendTrajectory(unreachable), ErrorKind::kUnreachable);
+        std::vector<PathPoint> nan = {PathPoint{start * Pose::translation(300, 0, 0), {}, {}}};
+        nan[0].motion.linear_velocity_mm_s = std::numeric_limits<double>::quiet_NaN();
+        refusedAs(robot.appendTrajectory(nan), ErrorKind::kInvalidArgument);
+      }
+      // None of it changed the buffer.
+      EXPECT_EQ(robot.status()->buffer_room, before.buffer_room) << "step " << step;
+    }
+    if (next < line.size() && !before.decelerating_to_end && before.buffer_room > 0) {
+      const std::size_t n = std::min(before.buffer_room, line.size() - next);
+      EXPECT_TRUE(robot.appendTrajectory(std::span(line).subspan(next, n)).ok()) << "step " << step;
+      next += n;
+      run.accepted += n;
+    }
+    run.room.push_back(robot.status()->buffer_room);
+    EXPECT_TRUE(clock.sleepFor(40'000'000).ok());
+    const Result<std::size_t> n = robot.drainJointSamples(buffer);
+    EXPECT_TRUE(n.ok());
+    if (n.ok()) run.samples.insert(run.samples.end(), buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(*n));
+  }
+  run.end = *robot.status();
+  run.rest = *robot.here(tool, Frame{});
+  if (reader.joinable()) reader.join();
+  return run;
+}
+
+// The controller keeps its cycle and its motion when the host misbehaves (lockstep): the joint
+// stream has a sample every cycle, the flood of appends is refused with its typed errors and
+// changes nothing, the burst is answered in full, and the motion is the undisturbed run's, bit for
+// bit.
+TEST(RemoteFaults, ABurstOfRequestsAndAFloodOfAppendsLeaveTheCycleAndTheMotionExact) {
+  const StreamedRun clean = streamALineWhileTheHostMisbehaves(false);
+  const StreamedRun flooded = streamALineWhileTheHostMisbehaves(true);
+  EXPECT_EQ(flooded.burst_answered, 10'000U);
+  EXPECT_EQ(clean.accepted, 40U);
+  EXPECT_EQ(flooded.accepted, 40U);
+  EXPECT_EQ(clean.refused, 0U);
+  EXPECT_GE(flooded.flood, 20U * flooded.room.size());
+  EXPECT_EQ(flooded.refused, flooded.flood);  // every flooded append refused with the kind expected
+  EXPECT_EQ(flooded.room, clean.room);  // the buffer held exactly the accepted locations, step by step
+  ASSERT_GT(clean.samples.size(), 400U);
+  ASSERT_EQ(flooded.samples.size(), clean.samples.size());
+  for (std::size_t i = 0; i < clean.samples.size(); ++i) {
+    if (i > 0) {
+      ASSERT_EQ(flooded.samples[i].cycle, flooded.samples[i - 1].cycle + 1) << i;  // no gap
+    }
+    ASSERT_EQ(flooded.samples[i].t_ns, clean.samples[i].t_ns) << i;
+    ASSERT_TRUE(sameBits(flooded.samples[i].q_desired_rad, clean.samples[i].q_desired_rad)) << i;
+    ASSERT_TRUE(sameBits(flooded.samples[i].q_measured_rad, clean.samples[i].q_measured_rad)) << i;
+  }
+  EXPECT_EQ(flooded.end.samples_dropped, 0U);
+  EXPECT_EQ(flooded.end.last_stop, StopReason::kCompleted);
+  EXPECT_FALSE(flooded.end.moving);
+  // At rest on the last accepted location: the desired pose on it, the measured one within the
+  // servo's and the encoders' error.
+  const Pose desired = dgm(RobotSpec::rx90().geometry, flooded.samples.back().q_desired_rad) * referenceLaserTool();
+  EXPECT_LT(desired.distanceTo(flooded.last), 1e-6);
+  EXPECT_LT(flooded.rest.distanceTo(flooded.last), 0.1);
+}
+
+// Real-time seam tracking over the wire (lockstep) while the sensor PC stops answering for 200 ms
+// in every 800 (half of what it makes then comes 100 ms after it answers again, behind newer
+// results; the rest is lost). The missing results are counted on both sides, and every result the
+// synchroniser placed and the tracker accepted is tied to its own trigger: the truth's trigger time
+// for its index; a late one is placed with its own trigger and refused by the tracker as out of
+// order, never accepted.
+TEST(RemoteFaults, ASensorPcThatStopsAnsweringIsCountedAndNoLateResultIsPairedWithAnotherTrigger) {
+  const TrackingExperiment experiment = TrackingExperiment::make(StandardSeam::kLine, TrackingMode::kRealTimeTrack);
+  EmulatedCellConfig config = experiment.cellConfig();
+  config.sensor.faults.outage_start_ms = 500.0;
+  config.sensor.faults.outage_ms = 200.0;
+  config.sensor.faults.outage_period_ms = 800.0;
+  config.sensor.faults.outage_late_fraction = 0.5;
+  config.sensor.faults.outage_late_ms = 100.0;
+  auto served = serveEmulator(lockstepOptions(), config);
+  ASSERT_TRUE(served);
+  Result<std::unique_ptr<RemoteRobot>> robot = RemoteRobot::connect(served->robotAddress());
+  Result<std::unique_ptr<RemoteSensor>> sensor = RemoteSensor::connect(served->sensorAddress());
+  ASSERT_TRUE(robot.ok() && sensor.ok());
+  RemoteLaser laser((*robot)->connection());
+  RemoteClock clock((*robot)->connection());
+  std::unique_ptr<ThesisSeamTracker> tracker = std::move(*ThesisSeamTracker::create(experiment.tracker));
+  TrackingJob job = experiment.job();
+  job.keep_observations = true;
+  const Result<TrackingReport> report = runSeamTracking(**robot, **sensor, laser, clock, *tracker, job);
+  ASSERT_TRUE(report.ok()) << report.error().describe();
+  EXPECT_FALSE(report->error.has_value()) << report->error->describe();
+  robot->reset();
+  sensor->reset();
+  served->server.reset();  // the cell is the test's again
+
+  const EmulatedSensorCounters counters = served->cell->sensor().counters();
+  std::map<std::uint64_t, Nanoseconds> t_trigger_of;
+  for (const AcquisitionTruth& a : served->cell->acquisitions()) t_trigger_of[a.trigger_index] = a.t_trigger_ns;
+  EXPECT_GT(counters.withheld, 40U);
+  EXPECT_GT(counters.lost, 10U);
+  EXPECT_GT(counters.late, 10U);
+  // Missing on the host's side: every lost result (and at most the few still on their way at the end).
+  EXPECT_GE(report->results_missing, counters.lost);
+  EXPECT_LE(report->results_missing, counters.lost + 4);
+  EXPECT_LE(report->results + counters.lost, counters.triggers_received);
+  EXPECT_GE(report->results + counters.lost + 4, counters.triggers_received);
+
+  std::size_t late_placed = 0;
+  std::uint64_t newest = 0;
+  std::uint64_t last_accepted = 0;
+  bool any_accepted = false;
+  for (const TrackedObservation& o : report->observations) {
+    const std::uint64_t i = o.observation.trigger_index;
+    ASSERT_EQ(t_trigger_of.count(i), 1U) << i;
+    EXPECT_EQ(o.observation.t_trigger_ns, t_trigger_of.at(i)) << "result " << i << " paired with another trigger";
+    EXPECT_EQ(o.observation.t_sensor_ns, o.observation.t_trigger_ns + job.sync.delay_ns) << i;
+    if (i < newest) {
+      ++late_placed;
+      EXPECT_NE(o.verdict, TrackerVerdict::kAccepted) << "late result " << i << " after " << newest;
+    }
+    if (o.verdict == TrackerVerdict::kAccepted) {
+      if (any_accepted) {
+        EXPECT_GT(i, last_accepted);
+      }
+      last_accepted = i;
+      any_accepted = true;
+    }
+    newest = std::max(newest, i);
+  }
+  EXPECT_TRUE(any_accepted);
+  EXPECT_GT(late_placed, 5U);
 }
 
 // Lockstep: the owner starts a trajectory with the laser on and goes away. The laser goes off at

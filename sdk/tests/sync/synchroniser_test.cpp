@@ -197,6 +197,33 @@ TEST(Synchroniser, ASkippedTriggerIsCountedAndDoesNotUseItsTrigger) {
   EXPECT_EQ(out[0].trigger_index, 4U);
 }
 
+// A trigger no result comes for is counted missing — a lost result, or one that comes after its
+// trigger left the log (then dropped as stale too); answered ones (placed, dropped, skipped) are not.
+TEST(Synchroniser, CountsTheResultsThatNeverCameAsMissing) {
+  Fixture f;
+  SynchroniserConfig c;
+  c.trigger_capacity = 10;
+  Synchroniser sync = *Synchroniser::create(f.robot, f.tool, f.frame, f.spec, c);
+  for (std::uint64_t k = 0; k < 200; ++k) sync.addJointSample(f.sample(k));
+  std::vector<SeamObservation> out(32);
+  for (std::uint64_t i = 0; i < 30; ++i) {
+    const Nanoseconds t = 100'000'000 + static_cast<Nanoseconds>(i) * 5'000'000;
+    sync.addTrigger({i, t});
+    if (i % 5 == 0) continue;  // lost
+    SensorResult r = f.resultFor(i, t, 4'900'000);
+    if (i == 7) r.skipped = true;
+    if (i == 3) continue;  // comes late, below
+    sync.addResult(r);
+    (void)sync.placeReady(out);
+  }
+  EXPECT_EQ(sync.missingCount(), 7U);  // 0, 5, …, 25 and 3
+  sync.addResult(f.resultFor(3, 115'000'000, 4'900'000));  // after its trigger was overwritten
+  EXPECT_EQ(sync.placeReady(out), 0U);
+  EXPECT_EQ(sync.droppedCount(SyncDropReason::kStaleTrigger), 1U);
+  EXPECT_EQ(sync.missingCount(), 7U);
+  EXPECT_EQ(sync.placedCount(), 22U);
+}
+
 TEST(Synchroniser, AFullQueueDropsTheOldestWaitingResult) {
   Fixture f;
   SynchroniserConfig c;

@@ -29,6 +29,11 @@ struct ServerStats {
   /// Stream entries (joint samples, trigger events, sensor results) that connections lost because
   /// they did not drain them.
   std::uint64_t stream_entries_dropped = 0;
+  /// The most bytes one connection has had waiting to be written (its replies not yet taken), and
+  /// received but not yet decoded: the server's queues, bounded by design (one reply at a time,
+  /// at most a frame and a read buffered).
+  std::uint64_t output_bytes_peak = 0;
+  std::uint64_t input_bytes_peak = 0;
   /// CPU time the server's I/O thread has used, ns (the cell's simulation included).
   Nanoseconds cpu_time_ns = 0;
 };

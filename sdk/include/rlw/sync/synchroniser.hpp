@@ -7,7 +7,8 @@
 // Feed it the three streams as they are drained — joint samples, trigger events, sensor results —
 // and collect placed observations with placeReady(). A result whose t_S the joint stream has not
 // reached yet waits (up to `pending_capacity` results); one that cannot be placed is dropped and
-// counted by reason, never paired with the wrong joints. No allocation after construction; the
+// counted by reason, never paired with the wrong joints; a result that never comes is counted as
+// missing. No allocation after construction; the
 // work per result is bounded (a bisection over the joint ring).
 #pragma once
 
@@ -97,6 +98,11 @@ class Synchroniser {
   std::size_t droppedCount(SyncDropReason reason) const noexcept { return dropped_[static_cast<std::size_t>(reason)]; }
   std::size_t droppedTotal() const noexcept;
   std::size_t waiting() const noexcept { return pending_size_; }
+  /// Triggers logged that no result was placed or dropped for (TriggerLog::unanswered): the
+  /// results missing — lost, or not come while the trigger log kept their trigger (such a result,
+  /// if it comes later, is dropped as kStaleTrigger too). Taken at the end of a run, once every
+  /// result has arrived; during a run it includes the results on their way. O(trigger_capacity).
+  std::size_t missingCount() const noexcept { return triggers_.unanswered(); }
 
  private:
   Synchroniser(const RobotSpec& robot, const Tool& sensor_tool, const Frame& frame, const LaserLineSensorSpec& sensor,

@@ -4,7 +4,8 @@
 //
 // A fixed ring indexed by trigger index modulo the capacity; each slot remembers which index it
 // holds, so an index that was overwritten (too old) or never sent is recognised, not mistaken
-// for another. Never allocates after construction.
+// for another; the triggers no result was taken for are counted (a lost result is simply missing:
+// this is how many). Never allocates after construction.
 #pragma once
 
 #include <cstddef>
@@ -33,6 +34,12 @@ class TriggerLog {
   TriggerLookup find(std::uint64_t index, Nanoseconds& t_trigger) const noexcept;
   /// As find(), and marks the trigger taken, so that a duplicate result is recognised.
   TriggerLookup take(std::uint64_t index, Nanoseconds& t_trigger) noexcept;
+  /// Marks trigger `index` answered without taking it (a result that says its trigger was
+  /// skipped); no effect for an index not kept.
+  void answer(std::uint64_t index) noexcept;
+  /// Triggers no result was taken or answered for: those overwritten so, plus (a scan of the ring)
+  /// those kept so now — results lost, or still on their way.
+  std::size_t unanswered() const noexcept;
 
  private:
   struct Slot {
@@ -40,8 +47,10 @@ class TriggerLog {
     Nanoseconds t_ns = 0;
     bool used = false;
     bool taken = false;
+    bool answered = false;
   };
   std::vector<Slot> slots_;
+  std::size_t overwritten_unanswered_ = 0;
 };
 
 }  // namespace rlw

@@ -106,6 +106,9 @@ struct TrackingReport {
   Nanoseconds t_end_ns = 0;    ///< at rest after the weld
   std::size_t results = 0;     ///< sensor results received
   std::size_t placed = 0;      ///< synchronised (off-sheet ones included)
+  /// Triggers whose result never came (lost, or too late for the trigger log): Synchroniser::
+  /// missingCount() at the end of the run.
+  std::size_t results_missing = 0;
   std::array<std::size_t, kSyncDropReasonCount> sync_dropped{};
   TrackerCounters tracker;
   std::size_t path_points_appended = 0;  ///< to the weld trajectory, its start included

@@ -24,7 +24,8 @@
 // Free-running (kFreeRunning): the sensor acquires on its own clock at free_running_rate_hz from a
 // seeded phase, ignores triggers and numbers its results from 0.
 //
-// Results reach the controller as packets: lost, late or reordered as EmulatedSensorFaults says.
+// Results reach the controller as packets: lost, late or reordered, or held back by an outage of
+// the sensor PC, as EmulatedSensorFaults says.
 // The controller reads its socket once per cycle, so SensorResult::t_received_ns is the first
 // cycle boundary at or after a packet's arrival. drainResults gives the oldest first from a ring of
 // result_capacity that drops (and counts) the oldest when full.
@@ -61,6 +62,9 @@ struct EmulatedSensorCounters {
   std::size_t late = 0;               ///< result packets delayed by late_extra_ms
   std::size_t reordered = 0;          ///< result packets held back to go after their successor (at most kReorderHoldMs)
   std::size_t overflowed = 0;         ///< results dropped because the result ring was full
+  /// Results made while the sensor PC did not answer (EmulatedSensorFaults::outage_ms): each also
+  /// counted as lost or as late.
+  std::size_t withheld = 0;
 };
 
 class EmulatedSensor final : public ISensor {

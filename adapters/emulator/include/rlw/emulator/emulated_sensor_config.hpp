@@ -1,6 +1,7 @@
 // rlw/emulator/emulated_sensor_config.hpp — EmulatedSensorConfig: what makes the emulated cell's
 // laser-line seam sensor: its spec (thesis 2.2.3, table 2.2, table 3.1), its timing from trigger to
-// result (thesis 6.5.1), the faults of its network (lost, late and reordered result packets),
+// result (thesis 6.5.1), the faults of its network (lost, late and reordered result packets, a sensor PC that stops
+// answering for a while),
 // the free-running rate, and the switches for noise and profiles.
 //
 // The timing of one triggered image, all on the controller's clock (docs/emulator.md, "The sensor"):
@@ -88,6 +89,18 @@ struct EmulatedSensorFaults {
   /// A reordered result is held back until the next result has arrived and delivered after it
   /// (at most kReorderHoldMs: if no other result comes by then, it arrives alone); [0, 1].
   double reorder_fraction = 0.0;
+  /// The sensor PC stops answering: from outage_start_ms (controller time) for outage_ms, and
+  /// again every outage_period_ms after that (0: once), no result packet leaves it. Of the results
+  /// it makes meanwhile, each is sent late with probability outage_late_fraction (drawn from a
+  /// stream of its own, so the other faults' draws stay as they were) — outage_late_ms after the
+  /// outage ends, and so after results made since — and is lost otherwise. outage_ms 0: none.
+  /// outage_start_ms [0, 1e9], outage_ms [0, 600000], outage_period_ms 0 or more than outage_ms +
+  /// outage_late_ms (up to 1e9), outage_late_fraction [0, 1], outage_late_ms [0, 10000].
+  double outage_start_ms = 0.0;
+  double outage_ms = 0.0;
+  double outage_period_ms = 0.0;
+  double outage_late_fraction = 0.0;
+  double outage_late_ms = 100.0;
 
   static constexpr double kReorderHoldMs = 50.0;
 
