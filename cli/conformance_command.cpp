@@ -60,6 +60,10 @@ constexpr OptionSpec kOptions[] = {
     OptionSpec::inputFile("tls-ca", "the certificate a tls://... server's must be or be signed by (PEM)"),
     OptionSpec::names("profile", "the profiles to run, comma-separated (default: all; --list names them)", 8,
                       checkWith<conformance::findProfile>),
+    OptionSpec::names("check",
+                      "run only these checks, comma-separated (--list names them): a partial certificate, "
+                      "which says so",
+                      32, conformance::findCheck),
     OptionSpec::outputFile("junit", "also write JUnit XML to this file"),
     OptionSpec::outputFile("html", "also write a self-contained HTML report to this file"),
     OptionSpec::outputFile("json", "write the JSON certificate to this file instead of standard output"),
@@ -132,6 +136,7 @@ int run(const Arguments& args, Io& io) {
   options.adapters = args.names("robot");
   options.profiles = args.names("profile");
   options.sensors = args.names("sensor");
+  options.checks = args.names("check");
   if (!options.sensors.empty() && !options.profiles.empty()) {
     // A sensor that no chosen profile uses would be dropped without a word: the options conflict.
     bool used = false;
@@ -191,7 +196,7 @@ const Command kConformanceCommand = {
     "conformance",
     "certify robot (and sensor) adapters: run the conformance profiles, write the certificate",
     "rlw conformance --robot NAME[,NAME...] [--sensor NAME[,NAME...]] [--profile NAME[,NAME...]]\n"
-    "                [--junit FILE] [--html FILE] [--json FILE] | --list\n"
+    "                [--check NAME[,NAME...]] [--junit FILE] [--html FILE] [--json FILE] | --list\n"
     "rlw conformance --robot tcp://HOST:PORT [--sensor tcp://HOST:PORT] [--token-file F] [--tls-ca F] ...",
     "Runs the conformance profiles against the adapters this build certifies, each check on a fresh\n"
     "robot (or cell), with googletest in a child of this process. The robot profiles (Robot.Motion)\n"
@@ -201,9 +206,13 @@ const Command kConformanceCommand = {
     "JSON certificate (suite, SDK and git versions, the robot and sensor adapters, every check with\n"
     "its verdict and its figures against their thresholds) on standard output, or writes it to\n"
     "--json FILE; prints a readable summary, one line per check and per figure, on standard error;\n"
-    "writes JUnit XML to --junit FILE and a self-contained HTML report to --html FILE. Exit code 0 when every check passed or was not verified, 1 when\n"
-    "one failed or a file could not be written, 2 for an unknown robot, sensor or profile, a cell\n"
-    "profile without --sensor, or a --sensor no chosen profile uses. Files are written whole or not at\n"
+    "writes JUnit XML to --junit FILE and a self-contained HTML report to --html FILE. --check runs\n"
+    "only the checks named (of the chosen profiles; the default profiles narrowed to those that have\n"
+    "one), e.g. to re-run one that failed: its certificate is partial and says so (selected_checks,\n"
+    "the summary, the report). Exit code 0 when every check passed or was not verified, 1 when\n"
+    "one failed or a file could not be written, 2 for an unknown robot, sensor, profile or check, a cell\n"
+    "profile without --sensor, a --sensor no chosen profile uses, or a --profile none of whose checks\n"
+    "is selected. Files are written whole or not at\n"
     "all (a temporary file beside them, renamed when complete). Both profiles take about a second\n"
     "(release build; some 10 s under the sanitizers).\n"
     "--list prints {\"robots\":[...],\"sensors\":[...],\"profiles\":[{\"name\",\"description\",\n"

@@ -38,6 +38,11 @@ int run(const Arguments& args, Io& io) {
   w.key("suite_version").value(verified->suite_version);
   w.key("verdict").value(verified->verdict);
   w.key("checks").value(static_cast<std::uint64_t>(verified->checks));
+  // A partial certificate verifies as what it is: the checks selected, not the whole profiles.
+  w.key("partial").value(!verified->selected_checks.empty());
+  w.key("selected_checks").beginArray();
+  for (const std::string& c : verified->selected_checks) w.value(c);
+  w.endArray();
   w.key("digest_sha256").value(verified->digest_sha256);
   w.endObject();
   return printLine(io, w.str()) ? kExitOk : kExitFailed;
@@ -51,8 +56,9 @@ const Command kConformanceVerifyCommand = {
     "rlw conformance verify FILE",
     "Reads the JSON certificate FILE (as `rlw conformance` writes it), recomputes the SHA-256 digest\n"
     "of its canonical serialisation and compares it with the digest_sha256 it carries. Prints\n"
-    "{\"certificate\",\"verified\":true,\"schema\",\"suite_version\",\"verdict\",\"checks\",\"digest_sha256\"}\n"
-    "and exits 0 when they match. Exit 1 when the file cannot be read, is not a certificate\n"
+    "{\"certificate\",\"verified\":true,\"schema\",\"suite_version\",\"verdict\",\"checks\",\"partial\",\n"
+    "\"selected_checks\",\"digest_sha256\"} and exits 0 when they match (partial true, with the checks\n"
+    "selected, for a certificate of a run limited by --check: it certifies those checks only). Exit 1 when the file cannot be read, is not a certificate\n"
     "(parse) or was edited after it was written (invalid_argument, both digests named). The\n"
     "digest detects an edit; it is no signature: trust a certificate as far as where it came from.",
     conformance_verify_command::kOptions,

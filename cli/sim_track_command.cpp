@@ -90,13 +90,13 @@ int run(const Arguments& args, Io& io) {
   if (args.has("svg")) {
     if (const Status s = writeOutputFile(args, "svg", *svg); !s) return reportError(io, kWords, s.error());
   }
-  const TrackingReport& report = r->report;
   JsonWriter w;
   w.beginObject();
   writeTrackingFields(w, e, *r);
   w.endObject();
   if (!printLine(io, w.str())) return kExitFailed;
-  if (report.error) return reportError(io, kWords, *report.error);
+  // As `rlw sim weld`: a run that failed midway, or stopped short of the seam's end, exits 1.
+  if (const Status completed = weldCompleted(*r); !completed) return reportError(io, kWords, completed.error());
   return kExitOk;
 }
 
@@ -123,7 +123,9 @@ const Command kSimTrackCommand = {
     "simulated process time from the sensor pass to the end of the weld, points the path points\n"
     "appended. --csv writes t_s,seam_at_mm,seam_x_mm..seam_z_mm,focal_x_mm..focal_z_mm,lateral_mm,\n"
     "focal_mm,on_seam per 4 ms the laser fired (in B); --svg plots lateral_mm and focal_mm against\n"
-    "seam_at_mm. A run that fails midway prints its figures with \"error\" and exits 1.",
+    "seam_at_mm. A run that fails midway prints its figures with \"error\" and exits 1; so does one that\n"
+    "stops short of the seam's end without an error (\"completed\":false: the tracker's safety rules\n"
+    "stopped the robot at the end of its buffer), as in rlw sim weld.",
     sim_track_command::kOptions,
     sim_track_command::run};
 

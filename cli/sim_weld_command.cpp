@@ -83,18 +83,7 @@ int run(const Arguments& args, Io& io) {
   w.endObject();
   w.endObject();
   if (!printLine(io, w.str())) return kExitFailed;
-  const TrackingReport& report = r->weld.report;
-  if (report.error) return reportError(io, kWords, *report.error);
-  if (!report.completed) {
-    // The tracker's safety rules stopped it (the robot at the end of its buffer): a weld that did
-    // not reach the seam's end is not a weld to pass.
-    return reportError(io, kWords,
-                       Error::format(ErrorKind::kRefused,
-                                     "the weld stopped after {:.1f} of {:.1f} mm: the tracker accepted {} of {} "
-                                     "results (the output's \"dropped\" says why)",
-                                     r->weld.score.length_welded_mm, r->weld.score.seam_length_mm,
-                                     report.tracker.count(TrackerVerdict::kAccepted), report.results));
-  }
+  if (const Status completed = weldCompleted(r->weld); !completed) return reportError(io, kWords, completed.error());
   return kExitOk;
 }
 

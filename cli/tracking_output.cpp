@@ -1,4 +1,5 @@
-// tracking_output.cpp — the tracking seams and a scored tracking run as JSON (tracking_output.hpp).
+// tracking_output.cpp — the tracking seams, a scored tracking run as JSON and whether it completed
+// (tracking_output.hpp).
 #include "tracking_output.hpp"
 
 #include <fmt/format.h>
@@ -53,6 +54,19 @@ void writeTrackingFields(JsonWriter& w, const TrackingExperiment& e, const Track
   w.key("accepted").value(static_cast<std::uint64_t>(report.tracker.count(TrackerVerdict::kAccepted)));
   w.key("min_reach_ahead_mm").value(report.min_reach_ahead_mm);
   w.key("seed").value(e.seed);
+}
+
+Status weldCompleted(const TrackingExperimentResult& r) {
+  const TrackingReport& report = r.report;
+  if (report.error) return *report.error;
+  if (report.completed) return {};
+  // The tracker's safety rules stopped it (the robot at the end of its buffer): a weld that did not
+  // reach the seam's end is not a weld to pass.
+  return Error::format(ErrorKind::kRefused,
+                       "the weld stopped after {:.1f} of {:.1f} mm: the tracker accepted {} of {} results (the "
+                       "output's \"dropped\" says why)",
+                       r.score.length_welded_mm, r.score.seam_length_mm, report.tracker.count(TrackerVerdict::kAccepted),
+                       report.results);
 }
 
 }  // namespace rlw::cli

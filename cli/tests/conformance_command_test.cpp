@@ -27,7 +27,7 @@ TEST(Conformance, TheEmulatorPassesEveryCheckWithItsFigures) {
   const auto& f = run.certificate.fields();
   EXPECT_EQ(f.at("verdict").string_value(), "pass");
   EXPECT_EQ(f.at("suite_version").string_value(), "0.5.0");
-  EXPECT_EQ(f.at("schema").string_value(), "rlw.conformance.certificate/2");
+  EXPECT_EQ(f.at("schema").string_value(), "rlw.conformance.certificate/3");
   EXPECT_FALSE(f.at("sdk_version").string_value().empty());
   EXPECT_FALSE(f.at("git_revision").string_value().empty());
   const std::string date = f.at("date_utc").string_value();
@@ -98,6 +98,8 @@ TEST(Conformance, TheCertificateVerifiesAndAnEditedOneDoesNot) {
   EXPECT_TRUE(summary.fields().at("verified").bool_value());
   EXPECT_EQ(summary.fields().at("digest_sha256").string_value(), f.at("digest_sha256").string_value());
   EXPECT_EQ(summary.fields().at("checks").number_value(), static_cast<double>(checks));
+  EXPECT_FALSE(summary.fields().at("partial").bool_value());  // every check of the profiles
+  EXPECT_EQ(summary.fields().at("selected_checks").list_value().values_size(), 0);
   EXPECT_EQ(runRlw({"conformance", "verify", "--certificate", path}).code, 0);
 
   // One figure's value edited by a single digit: detected, exit 1, both digests named.
@@ -188,6 +190,37 @@ TEST(Conformance, TheEmulatedCellPassesEveryCheckOfCellSync) {
       << run.outcome.err;
   EXPECT_NE(run.outcome.err.find("residual_max_um"), std::string::npos);
 }
+TEST(Conformance, AChecksSelectedRunAloneAndTheirCertificateSaysItIsPartial) {
+  // A vendor re-running one check: it alone runs, and the certificate, the summary and the page say
+  // that they are partial; the certificate still verifies, and says so too.
+  const std::string json = temporaryPath("partial.json");
+  const std::string html = temporaryPath("partial.html");
+  const Outcome o = runRlw({"conformance", "--robot", "emulator", "--check", "MotionWithPowerOffRefused", "--json",
+                            json, "--html", html});
+  ASSERT_EQ(o.code, 0) << o.err;
+  const auto certificate = parseJson(readFile(json));
+  const auto& f = certificate.fields();
+  ASSERT_EQ(f.at("checks").list_value().values_size(), 2);  // the emulator's rx90 and rx130
+  EXPECT_EQ(f.at("checks").list_value().values(0).struct_value().fields().at("id").string_value(),
+            "emulator/RobotMotion.MotionWithPowerOffRefused/rx90");
+  EXPECT_EQ(f.at("checks").list_value().values(1).struct_value().fields().at("id").string_value(),
+            "emulator/RobotMotion.MotionWithPowerOffRefused/rx130");
+  ASSERT_EQ(f.at("selected_checks").list_value().values_size(), 1);
+  EXPECT_EQ(f.at("selected_checks").list_value().values(0).string_value(), "MotionWithPowerOffRefused");
+  EXPECT_EQ(f.at("profiles").list_value().values_size(), 1);
+  EXPECT_NE(o.err.find("partial: only the checks MotionWithPowerOffRefused of Robot.Motion ran (--check)"),
+            std::string::npos)
+      << o.err;
+  EXPECT_NE(readFile(html).find("RLW conformance: pass (partial)"), std::string::npos);
+  const Outcome verified = runRlw({"conformance", "verify", json});
+  ASSERT_EQ(verified.code, 0) << verified.err;
+  EXPECT_TRUE(parseJson(verified.out).fields().at("partial").bool_value());
+  EXPECT_EQ(parseJson(verified.out).fields().at("selected_checks").list_value().values(0).string_value(),
+            "MotionWithPowerOffRefused");
+  std::remove(json.c_str());
+  std::remove(html.c_str());
+}
+
 TEST(Conformance, ListsTheRobotsSensorsProfilesAndChecks) {
   const Outcome o = runRlw({"conformance", "--list"});
   ASSERT_EQ(o.code, 0) << o.err;
@@ -228,6 +261,23 @@ TEST(Conformance, UnknownNamesAreUsageErrorsListingWhatIsAllowed) {
       cell.err,
       "rlw conformance: invalid_argument: the profile Cell.Sync tests a robot with a sensor on it: choose a "
       "sensor adapter too; this build certifies: emulator, remote\n");
+  // A check no profile has, before anything runs; one of a profile not chosen, when it runs.
+  const Outcome check = runRlw({"conformance", "--robot", "emulator", "--check", "Dances"});
+  EXPECT_EQ(check.code, 2);
+  EXPECT_TRUE(check.out.empty());
+  EXPECT_EQ(check.err.rfind("rlw conformance: not_found: --check: unknown check 'Dances'; this build's checks: "
+                            "JointPositionsMatchVelocities, ",
+                            0),
+            0U)
+      << check.err;
+  const Outcome elsewhere =
+      runRlw({"conformance", "--robot", "emulator", "--profile", "Robot.Motion", "--check", "FindsTheDelay"});
+  EXPECT_EQ(elsewhere.code, 2);
+  EXPECT_EQ(elsewhere.err.rfind("rlw conformance: not_found: unknown check 'FindsTheDelay': no profile of this run "
+                                "has it; allowed: JointPositionsMatchVelocities, ",
+                                0),
+            0U)
+      << elsewhere.err;
   const Outcome none = runRlw({"conformance"});
   EXPECT_EQ(none.code, 2);
   EXPECT_EQ(none.err,

@@ -1,7 +1,8 @@
 // sim_track_command_test.cpp — `rlw sim teach`, `rlw sim track` and `rlw sim weld`: the scored weld of the emulated
 // experiments (docs/tracking.md), the CSV's header and rows, the SVG, progress on standard error, and
-// usage errors for unknown names.
+// usage errors for unknown names; a run that stops short exits 1 in both commands.
 #include "run_rlw.hpp"
+#include "tracking_output.hpp"
 
 namespace rlw::cli::test {
 namespace {
@@ -42,6 +43,27 @@ TEST(SimTrack, TheCorrectionCutsTheCurvedSineError) {
   EXPECT_GT(statistic(parseJson(plain.out), "lateral_error_mm", "max"), 0.25);
   EXPECT_LT(statistic(parseJson(corrected.out), "lateral_error_mm", "max"), 0.1);
   EXPECT_TRUE(parseJson(corrected.out).fields().at("compensate").bool_value());
+}
+
+TEST(SimTrack, ARunThatStopsShortIsNoWeldToPassAsInSimWeld) {
+  // Both commands exit by weldCompleted: 1 for a run that failed midway (its error) and for one the
+  // tracker's safety rules stopped short of the seam's end without an error (completed false) —
+  // which no emulated `sim track` run does, but `sim weld --tools nominal` below does.
+  TrackingExperimentResult r;
+  r.report.completed = true;
+  EXPECT_TRUE(weldCompleted(r).ok());
+  r.report.completed = false;
+  r.report.results = 40;
+  r.score.length_welded_mm = 80.0;
+  r.score.seam_length_mm = 200.0;
+  const Status stopped = weldCompleted(r);
+  ASSERT_FALSE(stopped.ok());
+  EXPECT_EQ(stopped.error().kind(), ErrorKind::kRefused);
+  EXPECT_EQ(stopped.error().message(),
+            "the weld stopped after 80.0 of 200.0 mm: the tracker accepted 0 of 40 results (the output's \"dropped\" "
+            "says why)");
+  r.report.error = Error(ErrorKind::kDisconnected, "the sensor went away");
+  EXPECT_EQ(weldCompleted(r).error().kind(), ErrorKind::kDisconnected);
 }
 
 TEST(SimTrack, UnknownNamesAreUsageErrors) {

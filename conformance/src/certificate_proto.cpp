@@ -37,6 +37,7 @@ proto::Certificate toProto(const ConformanceReport& report) {
     out->set_version(sensor.version);
   }
   for (const std::string& p : report.profiles) c.add_profiles(p);
+  for (const std::string& name : report.selected_checks) c.add_selected_checks(name);
   for (const CheckReport& check : report.checks) {
     proto::Check* out = c.add_checks();
     out->set_id(check.id);
@@ -77,6 +78,7 @@ ConformanceReport fromProto(const proto::Certificate& c) {
     report.sensors.push_back({sensor.name(), sensor.reported_name(), sensor.version()});
   }
   report.profiles.assign(c.profiles().begin(), c.profiles().end());
+  report.selected_checks.assign(c.selected_checks().begin(), c.selected_checks().end());
   for (const proto::Check& in : c.checks()) {
     CheckReport check{in.id(),      in.profile(), in.name(),
                       in.adapter(), in.robot(),   verdictFromString(in.verdict()),

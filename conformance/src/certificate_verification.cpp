@@ -35,6 +35,7 @@ Result<VerifiedCertificate> verifyCertificate(std::string_view json) {
   out.verdict = certificate.verdict();
   out.digest_sha256 = computed;
   out.checks = static_cast<std::size_t>(certificate.checks_size());
+  out.selected_checks.assign(certificate.selected_checks().begin(), certificate.selected_checks().end());
   return out;
 }
 

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "rlw/conformance/report_summary.hpp"
 #include "rlw/io/markup_escape.hpp"
 #include "rlw/io/svg_plot.hpp"
 
@@ -83,10 +84,14 @@ void plots(std::string& out, const CheckReport& c) {
 
 std::string htmlReport(const ConformanceReport& report) {
   std::string out = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">";
-  fmt::format_to(std::back_inserter(out), "<title>RLW conformance: {}</title><style>{}</style></head><body>\n",
-                 report.passed() ? "pass" : "fail", kStyle);
-  fmt::format_to(std::back_inserter(out), "<h1 class=\"{}\">RLW conformance: {}</h1>\n",
-                 report.passed() ? "pass" : "fail", report.passed() ? "pass" : "fail");
+  const std::string_view verdict = report.passed() ? "pass" : "fail";
+  const std::string_view partial = report.partial() ? " (partial)" : "";
+  fmt::format_to(std::back_inserter(out), "<title>RLW conformance: {}{}</title><style>{}</style></head><body>\n",
+                 verdict, partial, kStyle);
+  fmt::format_to(std::back_inserter(out), "<h1 class=\"{}\">RLW conformance: {}{}</h1>\n", verdict, verdict, partial);
+  if (report.partial()) {
+    fmt::format_to(std::back_inserter(out), "<p class=\"partial not-verified\">{}</p>\n", escapeMarkup(partialNote(report)));
+  }
   fmt::format_to(std::back_inserter(out),
                  "<p>suite {}, SDK {}, git {}; {} on {}</p>\n<p>{} checks: {} passed, {} failed, {} not verified</p>\n",
                  escapeMarkup(report.suite_version), escapeMarkup(report.sdk_version),

@@ -1,6 +1,9 @@
 // report_summary.cpp — the readable summary of a conformance run (rlw/conformance/report_summary.hpp).
 #include "rlw/conformance/report_summary.hpp"
 
+#include <string>
+#include <vector>
+
 #include <fmt/format.h>
 
 namespace rlw::conformance {
@@ -18,11 +21,24 @@ std::string_view label(Verdict verdict) noexcept {
   return "FAIL";
 }
 
+std::string summaryList(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 }  // namespace
+
+std::string partialNote(const ConformanceReport& report) {
+  if (!report.partial()) return {};
+  return fmt::format("partial: only the checks {} of {} ran (--check); not a certificate of the whole profiles",
+                     summaryList(report.selected_checks), summaryList(report.profiles));
+}
 
 std::string reportSummary(const ConformanceReport& report) {
   std::string out = fmt::format("conformance suite {}, SDK {}, git {}\n", report.suite_version,
                                 report.sdk_version, report.git_revision);
+  if (report.partial()) out += partialNote(report) + '\n';
   for (const AdapterReport& a : report.adapters) {
     out += fmt::format("adapter {} ({}): {} {}, robot {}\n", a.name, a.robot, a.reported_name, a.version,
                        a.robot_model);
@@ -39,9 +55,9 @@ std::string reportSummary(const ConformanceReport& report) {
     }
     for (const std::string& m : c.messages) out += fmt::format("       {}\n", m);
   }
-  out += fmt::format("{} checks: {} passed, {} failed, {} not verified: {}\n", report.checks.size(),
+  out += fmt::format("{} checks: {} passed, {} failed, {} not verified: {}{}\n", report.checks.size(),
                      report.count(Verdict::kPass), report.count(Verdict::kFail), report.count(Verdict::kNotVerified),
-                     report.passed() ? "PASS" : "FAIL");
+                     report.passed() ? "PASS" : "FAIL", report.partial() ? " (partial: the checks selected only)" : "");
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -86,7 +87,8 @@ bool writeAll(int fd, const std::string& bytes) {
 
 // The child: googletest with the filter, the default printer and XML writer removed (the report is
 // the output), the collected report written to `fd`. Never returns.
-[[noreturn]] void runChild(int fd, const std::string& filter, const std::vector<std::string>& profile_names) {
+[[noreturn]] void runChild(int fd, const std::string& filter, const std::vector<std::string>& profile_names,
+                           const std::vector<std::string>& selected_checks) {
   // A certificate is never a part of the suite: googletest's sharding (the environment of a sharded
   // CI job, or of a test that runs the runner) would run only this process's share of the checks.
   // The child is our own process: its environment is ours to change.
@@ -117,6 +119,7 @@ bool writeAll(int fd, const std::string& bytes) {
   report.adapters = collector->adapters();
   report.sensors = collector->sensors();
   report.profiles = profile_names;
+  report.selected_checks = selected_checks;
   report.checks = collector->checks();
   const bool written = writeAll(fd, toRunReport(report).SerializeAsString());
   close(fd);
@@ -124,8 +127,8 @@ bool writeAll(int fd, const std::string& bytes) {
 }
 
 // Forks, runs the child, reads its report.
-Result<ConformanceReport> runForked(const std::string& filter,
-                                    const std::vector<std::string>& profile_names) {
+Result<ConformanceReport> runForked(const std::string& filter, const std::vector<std::string>& profile_names,
+                                    const std::vector<std::string>& selected_checks) {
   int fds[2];
   if (pipe(fds) != 0) {
     return Error::format(ErrorKind::kInternal, "cannot create a pipe: {}", std::strerror(errno));
@@ -139,7 +142,7 @@ Result<ConformanceReport> runForked(const std::string& filter,
   }
   if (pid == 0) {
     close(fds[0]);
-    runChild(fds[1], filter, profile_names);
+    runChild(fds[1], filter, profile_names, selected_checks);
   }
   close(fds[1]);
   std::string bytes;
@@ -209,6 +212,17 @@ std::vector<std::string> registeredChecks(const Profile& profile) {
   return checks;
 }
 
+Status findCheck(std::string_view name) {
+  std::vector<std::string> all;
+  for (const Profile& p : profiles()) {
+    for (std::string& c : registeredChecks(p)) {
+      if (c == name) return {};
+      all.push_back(std::move(c));
+    }
+  }
+  return Error::format(ErrorKind::kNotFound, "unknown check '{}'; this build's checks: {}", name, joined(all));
+}
+
 Result<ConformanceReport> runConformance(const RunOptions& options) {
   const std::vector<std::string> adapters = registeredAdapters();
   if (options.adapters.empty()) {
@@ -246,13 +260,32 @@ Result<ConformanceReport> runConformance(const RunOptions& options) {
     }
     chosen.push_back(*p);
   }
+  // The selection, each name once, in the order given.
+  std::vector<std::string> selected;
+  for (const std::string& c : options.checks) {
+    if (std::find(selected.begin(), selected.end(), c) == selected.end()) selected.push_back(c);
+  }
   std::string filter;
   std::vector<std::string> profile_names;
+  std::vector<std::string> allowed;  // the checks of the profiles that run
+  std::vector<std::string> found;    // the selected checks that one of them has
+  std::optional<Profile> unselected;  // a profile chosen by name of which no check is selected
   for (const Profile& p : chosen) {
+    // "*" every check of the profile; with a selection, the selected checks it has (none: it does
+    // not run, and when it was asked for by name the options conflict).
+    std::vector<std::string> patterns;
+    const std::vector<std::string> checks = registeredChecks(p);
+    if (selected.empty()) patterns.emplace_back("*");
+    for (const std::string& c : selected) {
+      if (std::find(checks.begin(), checks.end(), c) == checks.end()) continue;
+      patterns.push_back(c);
+    }
     bool runs = false;
     for (const std::string& a : options.adapters) {
       if (!p.needs_sensor) {
-        filter += (filter.empty() ? "" : ":") + a + "/" + std::string(p.suite) + ".*";
+        for (const std::string& c : patterns) {
+          filter += fmt::format("{}{}/{}.{}/*", filter.empty() ? "" : ":", a, p.suite, c);
+        }
         runs = true;
         continue;
       }
@@ -265,17 +298,37 @@ Result<ConformanceReport> runConformance(const RunOptions& options) {
               "the profile {}",
               a, sensor, p.name);
         }
-        filter +=
-            fmt::format("{}{}/{}.*/*{}{}", filter.empty() ? "" : ":", a, p.suite, kCellNameSeparator, sensor);
+        for (const std::string& c : patterns) {
+          filter += fmt::format("{}{}/{}.{}/*{}{}", filter.empty() ? "" : ":", a, p.suite, c, kCellNameSeparator,
+                                sensor);
+        }
         runs = true;
       }
     }
-    if (runs) profile_names.emplace_back(p.name);
+    if (!runs) continue;
+    allowed.insert(allowed.end(), checks.begin(), checks.end());
+    if (!selected.empty() && patterns.empty()) {
+      if (!by_default && !unselected) unselected = p;
+      continue;
+    }
+    found.insert(found.end(), patterns.begin(), patterns.end());
+    profile_names.emplace_back(p.name);
+  }
+  for (const std::string& c : selected) {
+    if (std::find(found.begin(), found.end(), c) != found.end()) continue;
+    return Error::format(ErrorKind::kNotFound, "unknown check '{}': no profile of this run has it; allowed: {}", c,
+                         joined(allowed));
+  }
+  if (unselected) {
+    // A profile asked for by name would be dropped without a word: the options conflict.
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "the profile {} is chosen but none of its checks is selected ({}); its checks: {}",
+                         unselected->name, joined(selected), joined(registeredChecks(*unselected)));
   }
   if (filter.empty()) {
     return Error(ErrorKind::kNotFound, "this build registers none of the profiles for these adapters");
   }
-  return runForked(filter, profile_names);
+  return runForked(filter, profile_names, selected);
 }
 
 }  // namespace rlw::conformance

@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "rlw/conformance/certificate_json.hpp"
+#include "rlw/conformance/html_report.hpp"
 #include "rlw/conformance/junit_xml.hpp"
 #include "rlw/conformance/profile.hpp"
 #include "rlw/conformance/report_summary.hpp"
@@ -23,11 +25,14 @@ constexpr int kExitFailed = 1;
 constexpr int kExitUsage = 2;
 
 constexpr std::string_view kUsage =
-    "usage: {0} [--profile NAME[,NAME...]] [--json FILE] [--junit FILE] | --list | --help\n"
+    "usage: {0} [--profile NAME[,NAME...]] [--check NAME[,NAME...]] [--json FILE] [--junit FILE]\n"
+    "       [--html FILE] | --list | --help\n"
     "Runs the conformance profiles (default: every robot profile) against the adapters registered in\n"
     "this program; the certificate goes to standard output or --json FILE, the summary to standard\n"
-    "error, JUnit XML to --junit FILE. Exit 0 when every check passed or was not verified, 1 when one\n"
-    "failed or a file could not be written, 2 for a wrong command line.\n";
+    "error, JUnit XML to --junit FILE, a self-contained HTML report to --html FILE. --check runs only\n"
+    "the checks named (to re-run one that failed): the certificate is partial and says so. Exit 0 when\n"
+    "every check passed or was not verified, 1 when one failed or a file could not be written, 2 for a\n"
+    "wrong command line.\n";
 
 void printError(std::string_view program, std::string_view message) {
   const std::string line = printableText(std::string(program) + ": " + std::string(message));
@@ -57,6 +62,7 @@ int runnerMain(int argc, const char* const* argv) {
   options.adapters = registeredAdapters();
   std::string json_file;
   std::string junit_file;
+  std::string html_file;
   bool list = false;
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
@@ -68,7 +74,8 @@ int runnerMain(int argc, const char* const* argv) {
     }
     if (arg == "--list") {
       list = true;
-    } else if ((arg == "--profile" || arg == "--json" || arg == "--junit") && has_value) {
+    } else if ((arg == "--profile" || arg == "--check" || arg == "--json" || arg == "--junit" || arg == "--html") &&
+               has_value) {
       const std::string_view value = argv[++i];
       if (value.empty()) {
         printError(program, std::string(arg) + ": give a value");
@@ -82,12 +89,26 @@ int runnerMain(int argc, const char* const* argv) {
           }
           options.profiles.push_back(name);
         }
+      } else if (arg == "--check") {
+        for (const std::string& name : split(value)) {
+          if (const Status known = findCheck(name); !known.ok()) {
+            printError(program, std::string("--check: ") + std::string(known.error().message()));
+            return kExitUsage;
+          }
+          options.checks.push_back(name);
+        }
       } else {
-        (arg == "--json" ? json_file : junit_file) = std::string(value);
+        std::string& file = arg == "--json" ? json_file : arg == "--junit" ? junit_file : html_file;
+        if (!file.empty()) {
+          printError(program, std::string(arg) + " is given twice");
+          return kExitUsage;
+        }
+        file = std::string(value);
       }
     } else {
       printError(program, "unknown option or missing value '" + std::string(arg) +
-                              "'; allowed: --profile NAME[,NAME...], --json FILE, --junit FILE, --list, --help");
+                              "'; allowed: --profile NAME[,NAME...], --check NAME[,NAME...], --json FILE, --junit "
+                              "FILE, --html FILE, --list, --help");
       return kExitUsage;
     }
   }
@@ -103,7 +124,16 @@ int runnerMain(int argc, const char* const* argv) {
     out += "]}\n";
     return writeStdout(out) ? kExitOk : kExitFailed;
   }
-  for (const std::string& file : {json_file, junit_file}) {
+  const std::string files[] = {json_file, junit_file, html_file};
+  for (std::size_t i = 0; i < std::size(files); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (!files[i].empty() && files[i] == files[j]) {
+        printError(program, "--json, --junit and --html name the same file '" + files[i] + "'");
+        return kExitUsage;
+      }
+    }
+  }
+  for (const std::string& file : files) {
     if (file.empty()) continue;
     if (const Status ok = checkWritable(file, "output file"); !ok) {
       printError(program, ok.error().message());
@@ -120,6 +150,12 @@ int runnerMain(int argc, const char* const* argv) {
   const std::string certificate = certificateJson(*report) + '\n';
   if (!junit_file.empty()) {
     if (const Status w = writeTextFile(junit_file, junitXml(*report), "--junit"); !w) {
+      printError(program, w.error().message());
+      return kExitFailed;
+    }
+  }
+  if (!html_file.empty()) {
+    if (const Status w = writeTextFile(html_file, htmlReport(*report), "--html"); !w) {
       printError(program, w.error().message());
       return kExitFailed;
     }

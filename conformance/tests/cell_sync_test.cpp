@@ -3,7 +3,7 @@
 // emulated sensor that numbers its results itself (as a host pairing by arrival would) fails the
 // loss check; without the truth the delay check reports its figure and skips; a cell that cannot
 // make a condition, or a sensor that does not run free, skips with the reason. And the runner
-// runs the profile for a robot with a sensor, and refuses what it cannot run.
+// runs the checks selected of the profile for a robot with a sensor, and refuses what it cannot run.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -16,6 +16,8 @@
 #include <gtest/gtest.h>
 
 #include "rlw/conformance/cell_sync_checks.hpp"
+#include "rlw/conformance/certificate_json.hpp"
+#include "rlw/conformance/certificate_verification.hpp"
 #include "rlw/conformance/runner.hpp"
 #include "rlw/conformance/sync_figures.hpp"
 #include "rlw/conformance/sync_run.hpp"
@@ -385,7 +387,7 @@ TEST(BrokenCell, ASensorThatWillNotStartLeavesTheTriggersOff) {
 
 // ---- the runner --------------------------------------------------------------------------------
 
-TEST(Runner, RunsTheCellProfileForARobotWithASensor) {
+TEST(Runner, RunsTheChecksSelectedOfTheCellProfileForARobotWithASensor) {
   EXPECT_EQ(registeredSensors(), (std::vector<std::string>{"emulator"}));
   const Result<Profile> profile = findProfile("Cell.Sync");
   ASSERT_TRUE(profile.ok());
@@ -394,9 +396,13 @@ TEST(Runner, RunsTheCellProfileForARobotWithASensor) {
             (std::vector<std::string>{"FindsTheDelay", "SynchronisedResidual", "FindsAnotherDelay",
                                       "LostResultsNotMispaired", "DelayRepeatable", "ResultsAccountedFor",
                                       "FreeRunningIsWorse"}));
-  RunOptions options{{"emulator"}, {"Cell.Sync"}};
+  // The whole profile runs once per CI run, in the tool's tests (cli/tests/emulator_certificate.hpp):
+  // here only the two checks that plot, with the profile left to the default (narrowed to the one
+  // that has them), the second named twice (once counts).
+  RunOptions options{{"emulator"}, {}};
   options.sensors = {"emulator"};
-  // As in a sharded CI job: the runner still runs every check (a certificate is never a share).
+  options.checks = {"SynchronisedResidual", "FreeRunningIsWorse", "SynchronisedResidual"};
+  // As in a sharded CI job: the runner still runs every check selected (a certificate is never a share).
   const char* const shards = std::getenv("GTEST_TOTAL_SHARDS");
   const char* const index = std::getenv("GTEST_SHARD_INDEX");
   const std::string saved_shards = shards ? shards : "";
@@ -413,7 +419,10 @@ TEST(Runner, RunsTheCellProfileForARobotWithASensor) {
   }
   ASSERT_TRUE(report.ok()) << report.error().describe();
   EXPECT_TRUE(report->passed());
-  ASSERT_EQ(report->checks.size(), 7U);
+  EXPECT_TRUE(report->partial());
+  EXPECT_EQ(report->selected_checks, (std::vector<std::string>{"SynchronisedResidual", "FreeRunningIsWorse"}));
+  EXPECT_EQ(report->profiles, (std::vector<std::string>{"Cell.Sync"}));
+  ASSERT_EQ(report->checks.size(), 2U);
   for (const CheckReport& c : report->checks) {
     EXPECT_EQ(c.verdict, Verdict::kPass) << c.id << ": " << testing::PrintToString(c.messages);
     EXPECT_EQ(c.profile, "Cell.Sync");
@@ -424,7 +433,6 @@ TEST(Runner, RunsTheCellProfileForARobotWithASensor) {
   // The residual the checks plotted reaches the runner, downsampled with its peak: the largest |e_i|
   // of the series is the figure residual_max_um itself.
   for (const CheckReport& c : report->checks) {
-    if (c.name != "SynchronisedResidual" && c.name != "FreeRunningIsWorse") continue;
     ASSERT_EQ(c.series.size(), c.name == "SynchronisedResidual" ? 1U : 2U) << c.id;
     const Series& e = c.series.front();
     EXPECT_EQ(e.plot, "synchronised residual");
@@ -442,6 +450,13 @@ TEST(Runner, RunsTheCellProfileForARobotWithASensor) {
   EXPECT_EQ(report->sensors.front().reported_name, "emulator");
   ASSERT_EQ(report->adapters.size(), 1U);
   EXPECT_EQ(report->adapters.front().robot, "rx90");
+  // The certificate says it is partial, and still verifies.
+  const std::string json = certificateJson(*report);
+  EXPECT_NE(json.find(R"("selected_checks":["SynchronisedResidual","FreeRunningIsWorse"])"), std::string::npos) << json;
+  const Result<VerifiedCertificate> verified = verifyCertificate(json);
+  ASSERT_TRUE(verified.ok()) << verified.error().describe();
+  EXPECT_EQ(verified->selected_checks, report->selected_checks);
+  EXPECT_EQ(verified->checks, 2U);
 }
 
 TEST(Runner, RefusesACellProfileWithoutASensorAndUnknownCells) {
@@ -458,6 +473,31 @@ TEST(Runner, RefusesACellProfileWithoutASensorAndUnknownCells) {
   ASSERT_FALSE(sensor.ok());
   EXPECT_EQ(sensor.error().kind(), ErrorKind::kNotFound);
   EXPECT_EQ(sensor.error().message(), "unknown sensor adapter 'falldorf'; this build certifies: emulator");
+  // A check no profile of the run has is refused, listing the allowed ones; so is a profile asked for
+  // by name of which no check is selected (it would be dropped without a word). Nothing runs.
+  RunOptions check{{"emulator"}, {"Cell.Sync"}};
+  check.sensors = {"emulator"};
+  check.checks = {"PassesThroughEveryLocation"};
+  const Result<ConformanceReport> unknown_check = runConformance(check);
+  ASSERT_FALSE(unknown_check.ok());
+  EXPECT_EQ(unknown_check.error().kind(), ErrorKind::kNotFound);
+  EXPECT_EQ(unknown_check.error().message(),
+            "unknown check 'PassesThroughEveryLocation': no profile of this run has it; allowed: FindsTheDelay, "
+            "SynchronisedResidual, FindsAnotherDelay, LostResultsNotMispaired, DelayRepeatable, ResultsAccountedFor, "
+            "FreeRunningIsWorse");
+  check.profiles = {"Robot.Motion", "Cell.Sync"};
+  check.checks = {"DelayRepeatable"};
+  const Result<ConformanceReport> unselected = runConformance(check);
+  ASSERT_FALSE(unselected.ok());
+  EXPECT_EQ(unselected.error().kind(), ErrorKind::kInvalidArgument);
+  EXPECT_EQ(unselected.error().message().rfind(
+                "the profile Robot.Motion is chosen but none of its checks is selected (DelayRepeatable); its "
+                "checks: JointPositionsMatchVelocities, ",
+                0),
+            0U)
+      << unselected.error().message();
+  EXPECT_EQ(findCheck("NoSuchCheck").error().kind(), ErrorKind::kNotFound);
+  EXPECT_TRUE(findCheck("DelayRepeatable").ok());
   RunOptions no_cell{{"faulty"}, {"Cell.Sync"}};
   no_cell.sensors = {"emulator"};
   const Result<ConformanceReport> cell = runConformance(no_cell);

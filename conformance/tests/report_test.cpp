@@ -28,6 +28,7 @@
 #include "rlw/conformance/junit_xml.hpp"
 #include "rlw/conformance/report_summary.hpp"
 #include "rlw/conformance/runner.hpp"
+#include "rlw/conformance/runner_main.hpp"
 #include "rlw/conformance/series.hpp"
 
 namespace rlw::conformance::test {
@@ -108,7 +109,8 @@ TEST(CertificateDigest, AWrittenCertificateVerifiesAndAnyEditIsFound) {
   const std::string json = certificateJson(report);
   const Result<VerifiedCertificate> verified = verifyCertificate(json);
   ASSERT_TRUE(verified.ok()) << verified.error().message();
-  EXPECT_EQ(verified->schema, "rlw.conformance.certificate/2");
+  EXPECT_EQ(verified->schema, "rlw.conformance.certificate/3");
+  EXPECT_TRUE(verified->selected_checks.empty());  // a whole certificate
   EXPECT_EQ(verified->verdict, "fail");
   EXPECT_EQ(verified->checks, 3U);
   EXPECT_EQ(verified->digest_sha256.size(), 64U);
@@ -408,6 +410,78 @@ TEST(ReportSummary, AVerdictPerCheckAndEveryFigureAgainstItsThreshold) {
   EXPECT_NE(text.find("stop_time_s"), std::string::npos);
   EXPECT_NE(text.find("sensor falldorf: falldorf-s5a 1.2\n"), std::string::npos) << text;
   EXPECT_NE(text.find("3 checks: 1 passed, 1 failed, 1 not verified: FAIL"), std::string::npos);
+}
+
+TEST(ReportSummary, APartialRunSaysSoInTheSummaryThePageAndTheCertificate) {
+  ConformanceReport report = sampleReport();
+  report.selected_checks = {"PassesThroughEveryLocation", "StopDecelerates", "EmergencyStopDecelerates"};
+  const std::string note =
+      "partial: only the checks PassesThroughEveryLocation, StopDecelerates, EmergencyStopDecelerates of "
+      "Robot.Motion ran (--check); not a certificate of the whole profiles";
+  EXPECT_EQ(partialNote(report), note);
+  EXPECT_EQ(partialNote(sampleReport()), "");
+  const std::string text = reportSummary(report);
+  EXPECT_NE(text.find("\n" + note + "\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("3 checks: 1 passed, 1 failed, 1 not verified: FAIL (partial: the checks selected only)\n"),
+            std::string::npos)
+      << text;
+  const std::string html = htmlReport(report);
+  EXPECT_NE(html.find("<h1 class=\"fail\">RLW conformance: fail (partial)</h1>"), std::string::npos);
+  EXPECT_NE(html.find("<p class=\"partial not-verified\">" + note + "</p>"), std::string::npos);
+  // In the certificate, under its digest: removing the selection is an edit.
+  const std::string json = certificateJson(report);
+  const Result<VerifiedCertificate> verified = verifyCertificate(json);
+  ASSERT_TRUE(verified.ok()) << verified.error().message();
+  EXPECT_EQ(verified->selected_checks, report.selected_checks);
+  std::string whole = json;
+  const std::string selection = R"("selected_checks":["PassesThroughEveryLocation","StopDecelerates","EmergencyStopDecelerates"])";
+  const std::size_t at = whole.find(selection);
+  ASSERT_NE(at, std::string::npos) << json;
+  whole.replace(at, selection.size(), R"("selected_checks":[])");
+  const Result<VerifiedCertificate> edited = verifyCertificate(whole);
+  ASSERT_FALSE(edited.ok());
+  EXPECT_EQ(edited.error().kind(), ErrorKind::kInvalidArgument);
+}
+
+// A vendor's runner (rlw_add_conformance's main) over the adapters of this binary, emulator (rx90,
+// rx130) and faulty: one cheap check of each robot, its certificate, JUnit XML and HTML report written; its usage
+// errors. Exit code, standard error.
+std::string readWhole(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(RunnerMain, RunsTheChecksSelectedAndWritesTheHtmlReport) {
+  const std::string dir = ::testing::TempDir();
+  const std::string json = dir + "rlw_runner_main.json";
+  const std::string html = dir + "rlw_runner_main.html";
+  const std::string junit = dir + "rlw_runner_main.xml";
+  const char* const argv[] = {"acme_runner", "--check", "MotionWithPowerOffRefused", "--json", json.c_str(),
+                              "--junit", junit.c_str(), "--html", html.c_str()};
+  ASSERT_EQ(runnerMain(static_cast<int>(std::size(argv)), argv), 0);
+  const std::string certificate = readWhole(json);
+  const Result<VerifiedCertificate> verified = verifyCertificate(certificate);
+  ASSERT_TRUE(verified.ok()) << verified.error().message() << certificate;
+  EXPECT_EQ(verified->checks, 3U);  // the emulator's rx90 and rx130, faulty's rx90
+  EXPECT_EQ(verified->selected_checks, (std::vector<std::string>{"MotionWithPowerOffRefused"}));
+  // The page of `rlw conformance --html` (html_report.hpp): both checks, passed, partial.
+  const std::string page = readWhole(html);
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0U);
+  EXPECT_NE(page.find("<h1 class=\"pass\">RLW conformance: pass (partial)</h1>"), std::string::npos) << page;
+  for (const char* id : {"emulator/RobotMotion.MotionWithPowerOffRefused/rx90", "emulator/RobotMotion.MotionWithPowerOffRefused/rx130",
+                         "faulty/RobotMotion.MotionWithPowerOffRefused/rx90"}) {
+    EXPECT_NE(page.find(std::string("<tr class=\"pass\" id=\"") + id + "\">"), std::string::npos) << id;
+  }
+  EXPECT_NE(readWhole(junit).find("MotionWithPowerOffRefused"), std::string::npos);
+  // Usage errors, exit 2, before anything runs: an unknown check (the message lists the checks),
+  // --html without its file, one file for two outputs.
+  const char* const unknown[] = {"acme_runner", "--check", "NoSuchCheck"};
+  EXPECT_EQ(runnerMain(3, unknown), 2);
+  const char* const no_file[] = {"acme_runner", "--html"};
+  EXPECT_EQ(runnerMain(2, no_file), 2);
+  const char* const same[] = {"acme_runner", "--json", json.c_str(), "--html", json.c_str()};
+  EXPECT_EQ(runnerMain(5, same), 2);
+  for (const std::string& f : {json, html, junit}) std::remove(f.c_str());
 }
 
 TEST(Runner, KnowsTheRegisteredAdaptersAndChecks) {

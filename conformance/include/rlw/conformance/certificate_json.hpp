@@ -11,7 +11,7 @@
 namespace rlw::conformance {
 
 /// The certificate's schema: this format's name and version.
-inline constexpr std::string_view kCertificateSchema = "rlw.conformance.certificate/2";
+inline constexpr std::string_view kCertificateSchema = "rlw.conformance.certificate/3";
 
 /// The certificate as one line of JSON with the proto field names; every field printed, a figure's
 /// threshold only when it has one; `schema` and `digest_sha256` set (certificate_verification.hpp).

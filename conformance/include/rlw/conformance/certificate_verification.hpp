@@ -7,6 +7,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "rlw/core/result.hpp"
 
@@ -19,6 +20,8 @@ struct VerifiedCertificate {
   std::string verdict;        ///< "pass" or "fail"
   std::string digest_sha256;
   std::size_t checks = 0;
+  /// A partial certificate's checks (`--check`): it certifies only them; empty for a whole one.
+  std::vector<std::string> selected_checks;
 };
 
 /// kParse when `json` is not a certificate (not JSON, unknown fields, no schema);

@@ -68,6 +68,12 @@ struct ConformanceReport {
   std::vector<SensorReport> sensors;
   std::vector<std::string> profiles;
   std::vector<CheckReport> checks;
+  /// The checks a partial run was limited to (RunOptions::checks, `--check`); empty: every check of
+  /// the profiles ran.
+  std::vector<std::string> selected_checks = {};
+
+  /// Only the checks selected ran: not a certificate of the whole profiles.
+  bool partial() const noexcept { return !selected_checks.empty(); }
 
   std::size_t count(Verdict verdict) const noexcept;
   /// No check failed, and at least one passed.

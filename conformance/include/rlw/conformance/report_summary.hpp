@@ -12,4 +12,9 @@ namespace rlw::conformance {
 /// line per figure and message, then the counts.
 std::string reportSummary(const ConformanceReport& report);
 
+/// For a partial run (ConformanceReport::partial), the line that says so — "partial: only the checks
+/// SynchronisedResidual of Cell.Sync ran (--check); not a certificate of the whole profiles" —, in
+/// the summary and the HTML report; empty otherwise.
+std::string partialNote(const ConformanceReport& report);
+
 }  // namespace rlw::conformance

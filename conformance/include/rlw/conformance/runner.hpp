@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "rlw/conformance/conformance_report.hpp"
@@ -26,6 +27,11 @@ struct RunOptions {
   /// Sensor adapter names, for the cell profiles (Cell.Sync): each cell profile runs for every
   /// robot adapter with every sensor adapter.
   std::vector<std::string> sensors = {};
+  /// Check names, as registeredChecks() gives them ("SynchronisedResidual"); empty: every check of
+  /// the profiles. A selection runs those checks only, of the chosen profiles that hold one (the
+  /// default profiles narrowed to them), and its report is partial: it names the checks selected
+  /// (ConformanceReport::selected_checks), so that it is never mistaken for a whole certificate.
+  std::vector<std::string> checks = {};
 };
 
 /// The robot adapters the suites of this binary are instantiated for, sorted.
@@ -37,10 +43,14 @@ std::vector<std::string> registeredSensors();
 /// The checks of a profile (test names without the robot's name), in the order they run.
 std::vector<std::string> registeredChecks(const Profile& profile);
 
-/// Runs the checks and reports them. kNotFound for an unknown adapter or profile, or a robot and
-/// sensor adapter that make no registered cell (the message lists the names allowed);
-/// kInvalidArgument without a robot adapter, or for a cell profile chosen without a sensor
-/// adapter; kInternal when the run itself failed (the child process crashed: its stderr says
+/// Whether some profile of this binary has a check of that name; kNotFound lists the names allowed.
+Status findCheck(std::string_view name);
+
+/// Runs the checks and reports them. kNotFound for an unknown adapter or profile, a robot and
+/// sensor adapter that make no registered cell, or a selected check that no profile of the run has
+/// (the message lists the names allowed); kInvalidArgument without a robot adapter, for a cell
+/// profile chosen without a sensor adapter, or for a profile chosen by name none of whose checks is
+/// selected; kInternal when the run itself failed (the child process crashed: its stderr says
 /// where).
 Result<ConformanceReport> runConformance(const RunOptions& options);
 
