@@ -2,6 +2,7 @@
 // emulated robot (the SDK's rlw/experiments: MotionExperiment, MotionFigures), with a summary of the desired
 // motion and the tracking error, and optionally every cycle as CSV.
 #include <iterator>
+#include <vector>
 #include <string>
 
 #include <fmt/format.h>
@@ -37,7 +38,10 @@ std::string csvOf(const MotionExperiment& experiment, const MotionRun& run) {
   std::string out(kCsvHeader);
   out += '\n';
   const Nanoseconds t0 = run.samples.front().t_ns;
-  for (const JointSample& s : run.samples) {
+  const std::vector<SpeedsOverCycle> speeds =
+      desiredToolSpeeds(run.info.spec.geometry, experiment.tool, experiment.frame, run.samples, run.info.cycle_time_ns);
+  for (std::size_t k = 0; k < run.samples.size(); ++k) {
+    const JointSample& s = run.samples[k];
     const ToolMotion m = toolMotion(run.info.spec.geometry, experiment.tool, experiment.frame, s);
     const JointVector q = jointsToDegrees(s.q_desired_rad);
     const JointVector qd = jointsToDegrees(s.qd_desired_rad_s);
@@ -48,7 +52,7 @@ std::string csvOf(const MotionExperiment& experiment, const MotionRun& run) {
                    "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
                    nsToSeconds(s.t_ns - t0), q[0], q[1], q[2], q[3], q[4], q[5], qd[0], qd[1], qd[2], qd[3], qd[4],
                    qd[5], p.x(), p.y(), p.z(), radToDeg(e.rx), radToDeg(e.ry), radToDeg(e.rz),
-                   m.linear_velocity_mm_s.norm(), radToDeg(m.angular_velocity_rad_s.norm()), qm[0], qm[1], qm[2],
+                   speeds[k].linear_mm_s, radToDeg(speeds[k].angular_rad_s), qm[0], qm[1], qm[2],
                    qm[3], qm[4], qm[5]);
   }
   return out;
@@ -59,13 +63,14 @@ Result<std::string> speedPlotOf(const MotionExperiment& experiment, const Motion
   PlotSeries v{"linear speed (mm/s)", {}, {}, false};
   PlotSeries w{"rotational speed (deg/s)", {}, {}, false};
   const Nanoseconds t0 = run.samples.front().t_ns;
-  for (const JointSample& s : run.samples) {
-    const ToolMotion m = toolMotion(run.info.spec.geometry, experiment.tool, experiment.frame, s);
-    const double t = nsToSeconds(s.t_ns - t0);
+  const std::vector<SpeedsOverCycle> speeds =
+      desiredToolSpeeds(run.info.spec.geometry, experiment.tool, experiment.frame, run.samples, run.info.cycle_time_ns);
+  for (std::size_t k = 0; k < run.samples.size(); ++k) {
+    const double t = nsToSeconds(run.samples[k].t_ns - t0);
     v.x.push_back(t);
-    v.y.push_back(m.linear_velocity_mm_s.norm());
+    v.y.push_back(speeds[k].linear_mm_s);
     w.x.push_back(t);
-    w.y.push_back(radToDeg(m.angular_velocity_rad_s.norm()));
+    w.y.push_back(radToDeg(speeds[k].angular_rad_s));
   }
   PlotSpec plot;
   plot.title = fmt::format("rlw sim motion --scenario {}: desired tool speeds", toString(experiment.kind));
@@ -106,7 +111,7 @@ int run(const Arguments& args, Io& io) {
   }
 
   const MotionFigures f =
-      motionFigures(run->info.spec.geometry, experiment.tool, experiment.frame, run->samples);
+      motionFigures(run->info.spec.geometry, experiment.tool, experiment.frame, run->samples, run->info.cycle_time_ns);
   JsonWriter w;
   w.beginObject();
   w.key("scenario").value(toString(*kind));
@@ -138,8 +143,9 @@ const Command kSimMotionCommand = {
     "          100 mm/s, 60 deg/s, 1 m/s^2, 600 deg/s^2\n"
     "and prints, over the samples from the start at rest to the end at rest (one per 4 ms cycle):\n"
     "  duration_s                         time from the start to the end\n"
-    "  peak_linear_speed_mm_s             max |J_v(q_d) qd_d|: the desired speed of the tool origin\n"
-    "  peak_angular_speed_deg_s           max |J_w(q_d) qd_d|: the desired rotational speed\n"
+    "  peak_linear_speed_mm_s             max |p_k - p_k-1| / 4 ms: the desired speed of the tool\n"
+    "                                     origin over a cycle, from the desired tool poses\n"
+    "  peak_angular_speed_deg_s           max angle(R_k-1, R_k) / 4 ms: the same for the rotation\n"
     "  peak_linear_acceleration_mm_s2     max |v_k - v_k-1| / 4 ms: the rate of change of that speed\n"
     "  peak_angular_acceleration_deg_s2   the same for the rotational speed\n"
     "  max_tracking_error_mm              max |p_N(q_d) - p_N(q_m)|: flange origin of the desired vs\n"
@@ -153,7 +159,8 @@ const Command kSimMotionCommand = {
     "  t_s,q1_deg..q6_deg,qd1_degps..qd6_degps,x_mm,y_mm,z_mm,rx_deg,ry_deg,rz_deg,v_mmps,w_degps,\n"
     "  qm1_deg..qm6_deg\n"
     "and one row per cycle: time since the start, desired joints and joint speeds, the desired tool\n"
-    "pose in the experiment's frame (X-Y-Z Euler), desired tool speeds, measured joints.\n"
+    "pose in the experiment's frame (X-Y-Z Euler), desired tool speeds over the cycle that ends at\n"
+    "the row (nan in the first row, which has no cycle before it), measured joints.\n"
     "--svg plots v_mmps and w_degps against t_s (docs/motion.md shows the corner's).",
     sim_motion_command::kOptions,
     sim_motion_command::run};

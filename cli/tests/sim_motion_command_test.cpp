@@ -1,6 +1,7 @@
 // sim_motion_command_test.cpp — `rlw sim motion`: the summary of the thesis 6.4.4 experiments on the
 // emulated robot stays within each scenario's bounds, the CSV has its exact header and one row per
 // cycle, a seed repeats, and --svg plots both speeds.
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -64,8 +65,11 @@ TEST(SimMotion, TheCsvHasItsHeaderAndOneRowPerCycleAndASeedRepeats) {
     EXPECT_NEAR(values[0], static_cast<double>(k - 1) * 0.004, 1e-9);
     if (k == 1) {
       EXPECT_NEAR(values[13], 0.0, 1e-6);  // at rest on the first location, x = y = z = 0 in H
-      EXPECT_EQ(values[19], 0.0);          // v
+      EXPECT_TRUE(std::isnan(values[19]));  // v, w: no cycle before the first sample
+      EXPECT_TRUE(std::isnan(values[20]));
+      continue;
     }
+    EXPECT_GE(values[19], 0.0);
     EXPECT_LE(values[19], 100.0 * 1.005);
     EXPECT_LE(values[20], 60.0 * 1.005);
   }

@@ -76,7 +76,8 @@ CartesianFigures cartesianFigures(const MotionRecord& record, std::span<const Lo
     return {linear_speed.figure, angular_speed.figure, linear_acceleration.figure,
             angular_acceleration.figure, {}, {}};
   }
-  const std::vector<Pose> poses = record.desiredToolPoses();
+  const std::vector<SpeedsOverCycle> speeds =
+      desiredToolSpeeds(record.spec.geometry, record.tool, record.frame, record.samples, record.cycle_ns);
   const double ts = nsToSeconds(record.cycle_ns);
   const auto time = [&](std::size_t k) { return static_cast<double>(record.samples[k].t_ns); };
   const auto seconds = [&](double t_ns) { return (t_ns - static_cast<double>(record.t_start_ns)) * 1e-9; };
@@ -85,10 +86,9 @@ CartesianFigures cartesianFigures(const MotionRecord& record, std::span<const Lo
   std::vector<double> v(n, std::nan(""));
   std::vector<double> w(n, std::nan(""));
   for (std::size_t k = 1; k < n; ++k) {
-    if (record.samples[k].cycle != record.samples[k - 1].cycle + 1) continue;
-    const SpeedsOverCycle speeds = speedsOverCycle(poses[k - 1], poses[k], ts);
-    v[k] = speeds.linear_mm_s;
-    w[k] = speeds.angular_rad_s;
+    if (std::isnan(speeds[k].linear_mm_s)) continue;  // not the cycle after k − 1
+    v[k] = speeds[k].linear_mm_s;
+    w[k] = speeds[k].angular_rad_s;
     const Segments seg = segmentsBetween(passes, time(k - 1), time(k));
     const double t_s = seconds(0.5 * (time(k - 1) + time(k)));
     linear_speed.add(

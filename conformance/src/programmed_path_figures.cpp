@@ -32,8 +32,8 @@ ProgrammedSpeedFigures programmedSpeedFigures(const MotionRecord& record, std::s
                            {"programmed_speed_excess_pct", -kInfinite, kProgrammedSpeedExcessPercent, record.motion}};
   const std::size_t n = record.samples.size();
   if (passes.size() != record.points.size() || passes.empty() || n < 2) return f;
-  const std::vector<Pose> poses = record.desiredToolPoses();
-  const double ts = nsToSeconds(record.cycle_ns);
+  const std::vector<SpeedsOverCycle> speeds =
+      desiredToolSpeeds(record.spec.geometry, record.tool, record.frame, record.samples, record.cycle_ns);
   double worst_shortfall = -kInfinite;
   int steady = 0;
   double v_previous = 0.0;
@@ -48,9 +48,8 @@ ProgrammedSpeedFigures programmedSpeedFigures(const MotionRecord& record, std::s
     const std::size_t s0 = segmentAt(passes, t0);
     const std::size_t s1 = segmentAt(passes, t1);
     const MotionDescriptor& m = record.points[s1].motion;
-    const SpeedsOverCycle speeds = speedsOverCycle(poses[k - 1], poses[k], ts);
-    const double v = speeds.linear_mm_s;
-    const double w = speeds.angular_rad_s;
+    const double v = speeds[k].linear_mm_s;
+    const double w = speeds[k].angular_rad_s;
     // A period that straddles a pass is held to the larger bound of the two segments.
     const MotionDescriptor& m0 = record.points[s0].motion;
     const double ratio = std::max(v / std::max(m.linear_velocity_mm_s, m0.linear_velocity_mm_s),

@@ -179,8 +179,7 @@ TEST_P(ElasticTool, TheEncodersMeasureTheMotorsTheToolsFollowTheLinks) {
   const RobotGeometry& g = RobotSpec::rx90().geometry;
   const MotionExperiment line = MotionExperiment::make(GetParam());
   Nanoseconds unsteady_since = elastic.samples.front().t_ns;
-  double v_previous = 0.0;
-  double w_previous = 0.0;
+  const std::vector<SpeedsOverCycle> speeds = desiredToolSpeeds(g, line.tool, line.frame, elastic.samples, 4'000'000);
   for (std::size_t k = 0; k < elastic.actual.size(); ++k) {
     largest = std::max(largest, elastic.actual[k].distanceTo(rigid.actual[k]));
     const Pose desired = dgm(g, elastic.samples[k].q_desired_rad) * line.tool.T_N_T;
@@ -188,15 +187,15 @@ TEST_P(ElasticTool, TheEncodersMeasureTheMotorsTheToolsFollowTheLinks) {
     const double r = rigid.actual[k].distanceTo(desired);
     error_elastic = std::max(error_elastic, e);
     error_rigid = std::max(error_rigid, r);
-    const ToolMotion m = toolMotion(g, line.tool, line.frame, elastic.samples[k]);
-    const double v = m.linear_velocity_mm_s.norm();
-    const double w = m.angular_velocity_rad_s.norm();
-    if (k > 0 && (std::abs(v - v_previous) / 0.004 > kSteadyLinearAccelerationMmS2 ||
-                  std::abs(w - w_previous) / 0.004 > kSteadyAngularAccelerationRadS2 || v < 1.0)) {
+    // Steady as motionFigures() has it: both speeds over the cycle defined, changing by less than the
+    // thresholds, moving.
+    const double v = speeds[k].linear_mm_s;
+    const double w = speeds[k].angular_rad_s;
+    if (k == 0 || std::isnan(v) || std::isnan(speeds[k - 1].linear_mm_s) ||
+        std::abs(v - speeds[k - 1].linear_mm_s) / 0.004 > kSteadyLinearAccelerationMmS2 ||
+        std::abs(w - speeds[k - 1].angular_rad_s) / 0.004 > kSteadyAngularAccelerationRadS2 || v < 1.0) {
       unsteady_since = elastic.samples[k].t_ns;
     }
-    v_previous = v;
-    w_previous = w;
     if (elastic.samples[k].t_ns - unsteady_since >= kSteadyWindowNs) {
       const bool turning = w >= kTurningRadS;
       double& worst_elastic = turning ? turning_elastic : steady_elastic;

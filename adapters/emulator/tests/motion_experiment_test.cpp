@@ -26,12 +26,18 @@ Measured measure(MotionExperimentKind kind) {
   EXPECT_TRUE(run.ok()) << (run.ok() ? "" : run.error().describe());
   if (!run.ok()) return m;
   m.run = std::move(*run);
-  m.figures = motionFigures(m.run.info.spec.geometry, m.experiment.tool, m.experiment.frame, m.run.samples);
+  m.figures = motionFigures(m.run.info.spec.geometry, m.experiment.tool, m.experiment.frame, m.run.samples,
+                            m.run.info.cycle_time_ns);
   return m;
 }
 
 ToolMotion motionAt(const Measured& m, const JointSample& s) {
   return toolMotion(m.run.info.spec.geometry, m.experiment.tool, m.experiment.frame, s);
+}
+
+std::vector<SpeedsOverCycle> speedsOf(const Measured& m) {
+  return desiredToolSpeeds(m.run.info.spec.geometry, m.experiment.tool, m.experiment.frame, m.run.samples,
+                           m.run.info.cycle_time_ns);
 }
 
 TEST(MotionExperiment, NamesRoundTrip) {
@@ -57,10 +63,11 @@ TEST(MotionExperiment, LineKeepsEverySegmentsSpeedAndTheAccelerationBound) {
   const double bound[] = {50.0, 100.0, 25.0, 100.0};
   const double start[] = {0.0, 50.0, 150.0, 200.0};
   double reached[] = {0.0, 0.0, 0.0, 0.0};
-  for (const JointSample& s : m.run.samples) {
-    const ToolMotion t = motionAt(m, s);
+  const std::vector<SpeedsOverCycle> speeds = speedsOf(m);
+  for (std::size_t k = 1; k < m.run.samples.size(); ++k) {
+    const ToolMotion t = motionAt(m, m.run.samples[k]);
     const double x = t.T_F_T.position().x();
-    const double v = t.linear_velocity_mm_s.norm();
+    const double v = speeds[k].linear_mm_s;
     for (std::size_t i = 0; i < 4; ++i) {
       if (x >= start[i] && (i == 3 || x <= start[i + 1])) {
         EXPECT_LE(v, bound[i] * 1.005) << "segment " << i + 1 << " at x = " << x;
@@ -91,12 +98,13 @@ TEST(MotionExperiment, CornerSlowsDownForTheRotationAndTracksLikeTheThesis) {
   // Figure 6.9: in the arc the rotation bound governs, v = R ω ≤ 50 mm · 60°/s = 52.4 mm/s.
   double v_mid_arc = 0.0;
   double closest = 1e9;
-  for (const JointSample& s : m.run.samples) {
-    const ToolMotion t = motionAt(m, s);
+  const std::vector<SpeedsOverCycle> speeds = speedsOf(m);
+  for (std::size_t k = 1; k < m.run.samples.size(); ++k) {
+    const ToolMotion t = motionAt(m, m.run.samples[k]);
     const double heading = radToDeg(t.T_F_T.eulerXyz().rz);
     if (std::abs(heading - 45.0) < closest) {
       closest = std::abs(heading - 45.0);
-      v_mid_arc = t.linear_velocity_mm_s.norm();
+      v_mid_arc = speeds[k].linear_mm_s;
     }
   }
   EXPECT_LT(v_mid_arc, 52.4 + 0.5);
@@ -143,6 +151,18 @@ TEST(RobotDrive, RefusesNoTimeTimesOutAndNamesAStartOutOfReach) {
   }();
   ASSERT_FALSE(moving.ok());
   EXPECT_EQ(moving.error().kind(), ErrorKind::kTimeout);
+  ASSERT_TRUE(drive.untilRest(60'000'000'000, nullptr).ok());
+  // At rest already: one tick passes. The calibrations and teaching wait with it after every move;
+  // that the wait starts with a tick costs them nothing, as a robot reports a command it accepted
+  // as moving at once.
+  const Nanoseconds t_rest = cell->now();
+  const Result<RobotStatus> rest = drive.untilRest(60'000'000'000, nullptr);
+  ASSERT_TRUE(rest.ok());
+  EXPECT_FALSE(rest->moving);
+  EXPECT_EQ(rest->last_stop, StopReason::kCompleted);
+  EXPECT_EQ(cell->now(), t_rest + drive.tickNs());
+  ASSERT_TRUE(cell->robot().moveJ(q0, JointMotion{}).ok());
+  EXPECT_TRUE(statusOf(cell->robot()).moving);
   ASSERT_TRUE(drive.untilRest(60'000'000'000, nullptr).ok());
 
   const JointVector q_rest = *cell->robot().here();

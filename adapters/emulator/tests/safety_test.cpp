@@ -53,7 +53,7 @@ TEST(Safety, WhenTheHostGoesSilentTheRobotStopsSmoothlyOnTheLastLocation) {
   EXPECT_EQ(samples.back().qd_desired_rad_s, JointVector::Zero());
   // Smoothly: within the descriptor's bounds all the way down (to the discrete cycle's rounding,
   // docs/motion.md), and the joint velocities continuous.
-  const MotionFigures f = motionFigures(RobotSpec::rx90().geometry, line.tool, line.frame, samples);
+  const MotionFigures f = motionFigures(RobotSpec::rx90().geometry, line.tool, line.frame, samples, 4'000'000);
   EXPECT_LE(f.peak_linear_speed_mm_s, motion.linear_velocity_mm_s * 1.005);
   EXPECT_LE(f.peak_linear_acceleration_mm_s2, motion.linear_deceleration_mm_s2 * 1.02);
   const JointVector max_step = RobotSpec::rx90().limits.max_acceleration_rad_s2 * 0.004;

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "rlw/experiments/robot_drive.hpp"
 #include "rlw/motion/frame.hpp"
 
 namespace rlw::calibration_detail {
@@ -69,27 +70,17 @@ StepStatus Session::moveTo(CalibrationStep step, const Tool& tool, const Pose& T
 }
 
 StepStatus Session::waitForRest(CalibrationStep step, std::string_view what) {
-  const Nanoseconds poll_ns = 2 * cycle_ns_;
-  const Nanoseconds timeout_ns = secondsToNs(motion_.move_timeout_s);
-  for (Nanoseconds waited = 0;; waited += poll_ns) {
-    if (const Status slept = cell_.clock->sleepFor(poll_ns); !slept) {
-      return deviceFailure(step, "IClock::sleepFor", slept.error());
-    }
-    const Result<RobotStatus> status = cell_.robot->status();
-    if (!status.ok()) return deviceFailure(step, "IRobot::status", status.error());
-    if (!status->moving) {
-      if (status->last_stop != StopReason::kCompleted) {
-        const Error why = status->last_error.value_or(
-            Error::format(ErrorKind::kRefused, "the move ended with '{}'", toString(status->last_stop)));
-        return deviceFailure(step, what, why);
-      }
-      break;
-    }
-    if (waited > timeout_ns) {
-      (void)cell_.robot->stop();
-      return deviceFailure(step, what,
-                           Error::format(ErrorKind::kTimeout, "still moving after {} s", motion_.move_timeout_s));
-    }
+  // The SDK's one drive loop (rlw/experiments/robot_drive.hpp), in ticks of two cycles.
+  RobotDrive drive(*cell_.robot, *cell_.clock, cycle_ns_, 2);
+  const Result<RobotStatus> status = drive.untilRest(secondsToNs(motion_.move_timeout_s), nullptr);
+  if (!status.ok()) {
+    if (status.error().kind() == ErrorKind::kTimeout) (void)cell_.robot->stop();
+    return deviceFailure(step, fmt::format("{}, waiting for rest", what), status.error());
+  }
+  if (status->last_stop != StopReason::kCompleted) {
+    const Error why = status->last_error.value_or(
+        Error::format(ErrorKind::kRefused, "the move ended with '{}'", toString(status->last_stop)));
+    return deviceFailure(step, what, why);
   }
   return wait(step, motion_.settle_s);
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <unordered_set>
 
+#include "rlw/experiments/robot_drive.hpp"
 #include "rlw/interfaces/trigger_schedule.hpp"
 #include "rlw/motion/stop_reason.hpp"
 
@@ -52,22 +53,15 @@ Result<SensorFeatures> measureAtRest(IRobot& robot, ISensor& sensor, IClock& clo
 }
 
 Status waitUntilAtRest(IRobot& robot, IClock& clock, Nanoseconds settle_ns, Nanoseconds timeout_ns) {
-  const Nanoseconds deadline = clock.now() + timeout_ns;
-  for (;;) {
-    const Result<RobotStatus> status = robot.status();
-    if (!status.ok()) return status.error();
-    if (!status->moving) {
-      if (status->last_stop != StopReason::kCompleted && status->last_stop != StopReason::kNone) {
-        return status->last_error ? *status->last_error
-                                  : Error::format(ErrorKind::kRefused, "the motion did not complete: the robot stopped ({})",
-                                                  toString(status->last_stop));
-      }
-      break;
-    }
-    if (clock.now() > deadline) {
-      return Error::format(ErrorKind::kTimeout, "the robot is still moving after {:.1f} s", nsToSeconds(timeout_ns));
-    }
-    if (const Status s = clock.sleepFor(4'000'000); !s) return s;
+  // The SDK's one drive loop, in ticks of one 4 ms cycle (the joint stream drained and dropped);
+  // called after a motion command, which the robot reports as moving at once.
+  RobotDrive drive(robot, clock, 4'000'000, 1);
+  const Result<RobotStatus> status = drive.untilRest(timeout_ns, nullptr);
+  if (!status.ok()) return status.error();
+  if (status->last_stop != StopReason::kCompleted && status->last_stop != StopReason::kNone) {
+    return status->last_error ? *status->last_error
+                              : Error::format(ErrorKind::kRefused, "the motion did not complete: the robot stopped ({})",
+                                              toString(status->last_stop));
   }
   return settle_ns > 0 ? clock.sleepFor(settle_ns) : Status{};
 }

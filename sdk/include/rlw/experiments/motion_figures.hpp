@@ -1,21 +1,20 @@
 // rlw/experiments/motion_figures.hpp — the figures by which thesis 6.4.4 judges the setpoint
 // generator and the joint controller, computed from a robot's joint stream alone (so that they
 // can be measured on any IRobot): the desired tool motion of every sample (figures 6.6, 6.9) and
-// the tracking error of the flange (figure 6.10). The one definition of the tool's pose and speeds
-// from a joint stream, for the emulator's tests, `rlw sim motion` and the conformance suite's
-// figures (rlw/conformance/motion_record.hpp, cartesian_figures.hpp).
+// the tracking error of the flange (figure 6.10). The one definition of the tool's pose and of its
+// Cartesian speed from a joint stream, for the emulator's tests, `rlw sim motion` and the
+// conformance suite's figures (rlw/conformance/motion_record.hpp, cartesian_figures.hpp).
 //
-// Definitions, for the samples k = 0 … K of a run, cycle T_s:
+// Definitions, for the samples k = 0 … K of a run, cycle T_s (RobotInfo::cycle_time_ns):
 //   tool pose             T_F_T(q) = T_B_F⁻¹ · DGM(q) · T_N_T (nominal model, eq. 3.32); the
-//                         desired tool pose of a sample is T_F_T(q_d,k)
-//   desired tool speeds   v_k = |J_v(q_d,k) q̇_d,k| (mm/s), ω_k = |J_ω(q_d,k) q̇_d,k| (rad/s), J the
-//                         geometric Jacobian of the tool frame: the speeds the robot commands at
-//                         sample k, from its desired joint velocities
-//   speeds over a cycle   |p_k − p_k−1| / T_s and ∠(R_k−1, R_k) / T_s of the desired tool poses:
-//                         the same speeds from the desired positions alone, as the conformance
-//                         suite measures a robot whose reported velocities are themselves under test
-//                         (its check JointPositionsMatchVelocities); they differ from v_k, ω_k by
-//                         the change of speed within the cycle
+//                         desired tool pose of a sample is T_F_T(q_d,k) = (R_k, p_k)
+//   tool speeds           v_k = |p_k − p_k−1| / T_s (mm/s) and ω_k = ∠(R_k−1, R_k) / T_s (rad/s):
+//                         the mean speeds over the cycle that ends at sample k, from the desired
+//                         positions alone — what any robot's joint stream supports, and what the
+//                         conformance suite must use, since the velocities a robot reports are
+//                         themselves under test (its check JointPositionsMatchVelocities). Not
+//                         defined for k = 0 nor after a missing sample (cycle numbers not
+//                         consecutive): NaN there
 //   accelerations         |v_k − v_k−1| / T_s and |ω_k − ω_k−1| / T_s: the rate of change of the
 //                         speeds, which the motion descriptor bounds (centripetal terms are not)
 //   tracking error        e_k = |p_N(q_d,k) − p_N(q_m,k)|: the distance between the flange origins
@@ -29,6 +28,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -57,11 +57,15 @@ struct SpeedsOverCycle {
 };
 SpeedsOverCycle speedsOverCycle(const Pose& T_F_T_from, const Pose& T_F_T_to, double dt_s) noexcept;
 
-/// The desired motion of the tool at one sample, and the flange's tracking error there.
+/// The tool speeds of every sample of a run (above): element k the speeds over the cycle from
+/// sample k−1 to k, speedsOverCycle(T_F_T(q_d,k−1), T_F_T(q_d,k), T_s) with T_s = `cycle_ns`; NaN
+/// for k = 0 and where sample k−1 is not the cycle before sample k.
+std::vector<SpeedsOverCycle> desiredToolSpeeds(const RobotGeometry& geometry, const Tool& tool, const Frame& frame,
+                                               std::span<const JointSample> samples, Nanoseconds cycle_ns);
+
+/// The desired pose of the tool at one sample, and the flange's tracking error there.
 struct ToolMotion {
   Pose T_F_T;
-  Eigen::Vector3d linear_velocity_mm_s = Eigen::Vector3d::Zero();    ///< of the tool origin, in B
-  Eigen::Vector3d angular_velocity_rad_s = Eigen::Vector3d::Zero();  ///< in B
   double tracking_error_mm = 0.0;
 };
 
@@ -83,8 +87,9 @@ struct MotionFigures {
   double max_tracking_error_constant_rotation_mm = 0.0;
 };
 
-/// The figures of consecutive samples (one per cycle) of a run.
+/// The figures of consecutive samples (one per cycle of `cycle_ns`) of a run; the speeds are
+/// desiredToolSpeeds.
 MotionFigures motionFigures(const RobotGeometry& geometry, const Tool& tool, const Frame& frame,
-                            std::span<const JointSample> samples) noexcept;
+                            std::span<const JointSample> samples, Nanoseconds cycle_ns);
 
 }  // namespace rlw

@@ -2,7 +2,8 @@
 // IRobot and IClock alone (thesis 6.3): power and a joint move to a start pose, time passing on the
 // controller's clock in ticks of whole cycles, the joint stream drained every tick, the wait until
 // the robot rests. The motion experiments (rlw/experiments/motion_experiment.hpp), the conformance
-// suite's Robot.Motion checks and the `rlw` tool drive every robot with it.
+// suite's Robot.Motion checks, the reference calibrations (rlw/calibration), point-to-point teaching
+// (rlw/teaching/measurement_at_rest.hpp: waitUntilAtRest) and the `rlw` tool drive every robot with it.
 #pragma once
 
 #include <cstddef>
@@ -43,8 +44,11 @@ class RobotDrive {
   /// drains the joint stream (into `into` when given) and returns the robot's status.
   /// kInvalidArgument when the tick is not positive (a robot that reports no cycle time).
   Result<RobotStatus> tick(std::vector<JointSample>* into);
-  /// Ticks until the robot reports rest and returns that status. kTimeout when it still moves
-  /// `limit_ns` of controller time after the call.
+  /// Waits until the robot rests and returns its status then: lets a tick() pass and asks, until it
+  /// reports rest (so the wait after a command starts with a tick: a robot reports a command it
+  /// accepted as moving at once; a call at rest costs one tick). The status says how the motion
+  /// ended: the caller judges it (completedAtRest). kTimeout when it still moves `limit_ns` of
+  /// controller time after the call; the robot's and clock's errors.
   Result<RobotStatus> untilRest(Nanoseconds limit_ns, std::vector<JointSample>* into);
   /// Powers the robot, moves it in joint space (JointMotion{}: half of every joint's speed and
   /// acceleration) to the joints that put its flange at T_B_N in the configuration

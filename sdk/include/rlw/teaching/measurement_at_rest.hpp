@@ -26,8 +26,9 @@ struct MeasurementAtRestSettings {
 Result<SensorFeatures> measureAtRest(IRobot& robot, ISensor& sensor, IClock& clock,
                                      const MeasurementAtRestSettings& settings = {});
 
-/// Waits until the robot has stopped moving and then `settle_ns` more. kRefused with the robot's
-/// error when the motion did not complete; kTimeout after `timeout_ns`.
+/// Waits until the robot has stopped moving (RobotDrive::untilRest in ticks of 4 ms, the joint
+/// stream drained) and then `settle_ns` more. kRefused with the robot's error when the motion did
+/// not complete; kTimeout after `timeout_ns`.
 Status waitUntilAtRest(IRobot& robot, IClock& clock, Nanoseconds settle_ns, Nanoseconds timeout_ns = 60'000'000'000);
 
 }  // namespace rlw
