@@ -197,7 +197,7 @@ const Command kConformanceCommand = {
     "robot (or cell), with googletest in a child of this process. The robot profiles (Robot.Motion)\n"
     "need --robot; the cell profiles (Cell.Sync) test a robot with a sensor on it and need --sensor\n"
     "too. Default: every robot profile, and every cell profile registered for the robot and sensor\n"
-    "given (Cell.Tracking is not yet offered over the wire). Prints the\n"
+    "given. Prints the\n"
     "JSON certificate (suite, SDK and git versions, the robot and sensor adapters, every check with\n"
     "its verdict and its figures against their thresholds) on standard output, or writes it to\n"
     "--json FILE; prints a readable summary, one line per check and per figure, on standard error;\n"
@@ -210,8 +210,8 @@ const Command kConformanceCommand = {
     "\"needs_sensor\",\"checks\"}]}. Checks, figures and thresholds: docs/conformance.md.\n"
     "With server addresses the adapter is \"remote\": the checks run against a server of the RLW wire\n"
     "protocol in another process (rlw serve, a vendor's runtime), no adapter code compiled in; a\n"
-    "test cell (rlw serve --cell emulator) makes a fresh cell for every check, a real one skips the\n"
-    "checks that need that (docs/protocol.md).",
+    "test cell (rlw serve --cell emulator) makes a fresh cell for every check of every profile, a real\n"
+    "one's checks that need that end not verified, saying why (docs/protocol.md).",
     conformance_command::kOptions,
     conformance_command::run};
 

@@ -40,4 +40,42 @@ Result<remote::SeamStart> EmulatedServedCell::seamStart() {
   return remote::SeamStart{cell_.sensorTool(), *start};
 }
 
+ICamera* EmulatedServedCell::camera() {
+  return cell_.calibration() != nullptr ? &cell_.calibration()->camera() : nullptr;
+}
+
+Status EmulatedServedCell::resetForCalibration(const CalibrationCellConditions& conditions) {
+  Result<EmulatedTestCell> fresh = EmulatedTestCell::createCalibration(config_.robot, conditions, config_.time_scale);
+  if (!fresh.ok()) return fresh.error();
+  cell_ = std::move(*fresh);
+  return {};
+}
+
+Result<remote::CalibrationCellKnowledge> EmulatedServedCell::calibrationCell() {
+  const EmulatedCalibrationCell* calibration = cell_.calibration();
+  if (calibration == nullptr) {
+    return Error(ErrorKind::kUnsupported, "the cell is not a calibration cell: reset it for calibration first");
+  }
+  const CalibrationTruth& truth = calibration->truth();
+  return remote::CalibrationCellKnowledge{calibration->setup(), truth.tools.T_N_L, truth.tools.T_N_S, truth.T_L_S,
+                                          cell_.calibrationKey()};
+}
+
+Status EmulatedServedCell::resetForTracking(const TrackingCellConditions& conditions) {
+  Result<EmulatedTestCell> fresh = EmulatedTestCell::createTracking(config_.robot, conditions, config_.time_scale);
+  if (!fresh.ok()) return fresh.error();
+  cell_ = std::move(*fresh);
+  return {};
+}
+
+Result<remote::TrackingCellKnowledge> EmulatedServedCell::trackingCell() {
+  const TrackingTestCellKnowledge* tracking = cell_.tracking();
+  if (tracking == nullptr) {
+    return Error(ErrorKind::kUnsupported, "the cell is not a tracking cell: reset it for tracking first");
+  }
+  return remote::TrackingCellKnowledge{tracking->job, tracking->reference_config, tracking->true_seam};
+}
+
+Result<std::vector<FocalSample>> EmulatedServedCell::trueFocalPoints() { return cell_.focalPoints(); }
+
 }  // namespace rlw::cli

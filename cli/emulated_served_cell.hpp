@@ -1,8 +1,9 @@
 // emulated_served_cell.hpp — the emulated cell as `rlw serve` serves it (docs/protocol.md): a
-// remote::ServedCell over the emulator's test cell (rlw/emulator/emulated_test_cell.hpp), with its
-// controls — a fresh cell under the conditions a conformance check asks for (the sensor's delay and
-// loss), the emergency-stop button, the truth of every image, the seam to start the sine experiment
-// on.
+// remote::ServedCell over the emulator's test cell (rlw/emulator/emulated_test_cell.hpp, the one
+// factory of the cells the conformance adapter "emulator" certifies in process), with its controls
+// — a fresh cell under the conditions a conformance check asks for (a sync cell with the sensor's
+// delay and loss, a calibration cell, a tracking cell), the emergency-stop button, the truth, the
+// seam to start the sine experiment on, what the host of a calibration or tracking cell knows.
 #pragma once
 
 #include <memory>
@@ -15,14 +16,16 @@ namespace rlw::cli {
 
 class EmulatedServedCell final : public remote::ServedCell {
  public:
-  /// Cells made from `config` (its time_scale: 0 for lockstep, 1 for realtime). The config's errors.
+  /// Cells made from `config` (its time_scale: 0 for lockstep, 1 for realtime; its robot is the arm
+  /// of the calibration and tracking cells too). The config's errors.
   static Result<std::unique_ptr<EmulatedServedCell>> create(const EmulatedCellConfig& config);
 
   std::string name() const override { return "emulator"; }
   IRobot* robot() override { return &cell_.cell().robot(); }
   ILaser* laser() override { return &cell_.cell().laser(); }
   IClock* clock() override { return &cell_.cell(); }
-  ICamera* camera() override { return nullptr; }
+  /// The coaxial camera of a calibration cell; none otherwise.
+  ICamera* camera() override;
   ISensor* sensor() override { return &cell_.cell().sensor(); }
 
   bool offersCellControl() const override { return true; }
@@ -34,6 +37,13 @@ class EmulatedServedCell final : public remote::ServedCell {
   Result<std::optional<remote::TrueAcquisition>> trueAcquisition(std::uint64_t index) override;
   Result<std::uint64_t> trueResultsLost() override;
   Result<remote::SeamStart> seamStart() override;
+  /// EmulatedTestCell::createCalibration of the config's arm; kCellsOwn is the nominal robot.
+  Status resetForCalibration(const CalibrationCellConditions& conditions) override;
+  Result<remote::CalibrationCellKnowledge> calibrationCell() override;
+  /// EmulatedTestCell::createTracking of the config's arm (the line and the curved sine).
+  Status resetForTracking(const TrackingCellConditions& conditions) override;
+  Result<remote::TrackingCellKnowledge> trackingCell() override;
+  Result<std::vector<FocalSample>> trueFocalPoints() override;
 
   EmulatedCell& cell() noexcept { return cell_.cell(); }
 

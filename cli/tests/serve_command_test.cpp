@@ -137,12 +137,20 @@ std::map<std::string, google::protobuf::Struct> checksById(const google::protobu
   return out;
 }
 
-// "remote/RobotMotion.X/served" → "emulator/RobotMotion.X/rx90", and the cell's likewise.
+// "remote/RobotMotion.X/served" → "emulator/RobotMotion.X/rx90", and the cells' likewise:
+// ".../served_with_remote" → ".../rx90_with_emulator", ".../served_thesis_with_remote" →
+// ".../rx90_thesis_with_emulator".
 std::string inProcessId(std::string id) {
   id.replace(0, std::string("remote/").size(), "emulator/");
-  if (id.ends_with("/served_with_remote")) return id.substr(0, id.size() - 19) + "/rx90_with_emulator";
-  return id.substr(0, id.size() - 7) + "/rx90";
+  const std::size_t slash = id.rfind('/');
+  std::string name = id.substr(slash + 1);
+  if (name.starts_with("served")) name.replace(0, 6, "rx90");
+  if (name.ends_with("_with_remote")) name.replace(name.size() - 6, 6, "emulator");
+  return id.substr(0, slash + 1) + name;
 }
+
+bool isRx90Check(const std::string& id) { return id.ends_with("/rx90") || id.ends_with("rx90_with_emulator") ||
+                                                 id.ends_with("/rx90_thesis_with_emulator"); }
 
 TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProcess) {
   ServeProcess server({"--cell", "emulator", "--time", "lockstep", "--robot-port", "0", "--sensor-port", "0"});
@@ -163,11 +171,13 @@ TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProces
   ASSERT_EQ(local.outcome.code, 0) << local.outcome.err;
   const std::map<std::string, google::protobuf::Struct> in_process = checksById(local.certificate);
   const std::map<std::string, google::protobuf::Struct> over_the_wire = checksById(remote_certificate);
-  std::size_t rx90_checks = 0;  // every check of Robot.Motion and Cell.Sync, once for the RX90
-  for (const auto& [id, check] : in_process) rx90_checks += id.ends_with("/rx90") || id.ends_with("/rx90_with_emulator");
-  ASSERT_GE(rx90_checks, 16U);
+  // Every check of every profile, once for the RX90.
+  std::size_t rx90_checks = 0;
+  for (const auto& [id, check] : in_process) rx90_checks += isRx90Check(id);
+  ASSERT_GE(rx90_checks, 33U);
   ASSERT_EQ(over_the_wire.size(), rx90_checks);
   std::size_t figures = 0;
+  std::map<std::string, std::size_t> figures_of_profile;
   for (const auto& [id, check] : over_the_wire) {
     const auto local_check = in_process.find(inProcessId(id));
     ASSERT_NE(local_check, in_process.end()) << id;
@@ -186,18 +196,23 @@ TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProces
       EXPECT_EQ(number(x.at("value")), number(y.at("value"))) << id << " " << x.at("name").string_value();
       EXPECT_EQ(x.at("where").string_value(), y.at("where").string_value()) << id;
       ++figures;
+      ++figures_of_profile[a.at("profile").string_value()];
     }
   }
-  EXPECT_GT(figures, 60U);
+  for (const char* profile : {"Robot.Motion", "Cell.Sync", "Cell.Calibration", "Cell.Tracking"}) {
+    EXPECT_GT(figures_of_profile[profile], 10U) << profile;
+    std::printf("%s: %zu figures compared\n", profile, figures_of_profile[profile]);
+  }
+  EXPECT_GT(figures, 150U);
 
   EXPECT_EQ(server.terminate(), 0) << server.err();
   const std::string err = server.err();
-  EXPECT_NE(err.find("hello from 'rlw conformance', protocol 1.0"), std::string::npos);
+  EXPECT_NE(err.find("hello from 'rlw conformance', protocol 1.1"), std::string::npos);
   EXPECT_NE(err.find("owns the robot"), std::string::npos);
   EXPECT_NE(err.find("made a fresh cell"), std::string::npos);
   EXPECT_NE(err.find("stopping: bringing the robot to rest"), std::string::npos) << err.substr(err.size() - 500);
   const google::protobuf::Struct summary = parseJson(server.out());
-  EXPECT_GE(field(summary, "connections"), 21.0);  // a robot connection per check, a sensor one per cell check
+  EXPECT_GE(field(summary, "connections"), 50.0);  // a robot connection per check, a sensor one per cell check
   EXPECT_EQ(field(summary, "protocol_errors"), 0.0);
 }
 

@@ -10,11 +10,8 @@
 #include "rlw/conformance/cell_tracking_suite.hpp"
 #include "rlw/conformance/emulated_cell_under_test.hpp"
 #include "rlw/conformance/robot_motion_suite.hpp"
-#include "rlw/emulator/emulated_calibration_cell.hpp"
 #include "rlw/emulator/emulated_cell.hpp"
 #include "rlw/emulator/emulated_test_cell.hpp"
-#include "rlw/emulator/tracking_experiment.hpp"
-#include "rlw/tracking/thesis_seam_tracker.hpp"
 
 namespace rlw::conformance {
 namespace {
@@ -48,69 +45,42 @@ Result<CellUnderTest> makeEmulatedSyncCell(const RobotSpec& arm, const CellCondi
   return emulatedCellUnderTest(*cell);
 }
 
-// The emulated cell of the tracking experiments (rlw/emulator/tracking_experiment.hpp): the test seam
-// a few millimetres off its nominal place, the robot errors and the correction as asked, faults on
+// The emulated cell of the tracking experiments (EmulatedTestCell::createTracking): the test seam a
+// few millimetres off its nominal place, the robot errors and the correction as asked, faults on
 // the sensor's results; the truth is the seam of the scene and the weld record.
 Result<TrackingCellUnderTest> makeEmulatedTrackingCell(const RobotSpec& arm, const TrackingCellConditions& conditions) {
-  if (conditions.seam != StandardSeam::kLine && conditions.seam != StandardSeam::kCurvedSine) {
-    return Error(ErrorKind::kUnsupported, "the emulated tracking cell offers the line and the curved sine");
-  }
-  TrackingExperiment experiment = TrackingExperiment::make(conditions.seam, TrackingMode::kRealTimeTrack);
-  experiment.robot_errors = conditions.robot_errors;
-  experiment.compensate = conditions.compensate;
-  EmulatedCellConfig config = experiment.cellConfig();
-  config.robot = arm;
-  config.sensor.faults.reorder_fraction = conditions.reorder_fraction;
-  config.sensor.faults.loss_fraction = conditions.loss_fraction;
-  Result<std::unique_ptr<EmulatedCell>> made = EmulatedCell::create(config);
-  if (!made.ok()) return made.error();
-  const std::shared_ptr<EmulatedCell> cell(std::move(*made));
+  const Result<EmulatedTestCell> cell = EmulatedTestCell::createTracking(arm, conditions);
+  if (!cell.ok()) return cell.error();
   TrackingCellUnderTest out;
-  out.robot = &cell->robot();
-  out.sensor = &cell->sensor();
-  out.laser = &cell->laser();
-  out.clock = cell.get();
-  out.job = experiment.job();
-  out.reference_config = experiment.tracker;
-  out.truth.true_seam = cell->config().seams.front();
-  out.truth.focal_points = [c = cell.get()] {
-    std::vector<FocalSample> focal;
-    for (const WeldSample& w : c->weldRecord()) focal.push_back({w.t_ns, w.focal_point_mm});
-    return focal;
-  };
-  out.owner = cell;
+  out.robot = &cell->cell().robot();
+  out.sensor = &cell->cell().sensor();
+  out.laser = &cell->cell().laser();
+  out.clock = &cell->cell();
+  out.job = cell->tracking()->job;
+  out.reference_config = cell->tracking()->reference_config;
+  out.truth.true_seam = cell->tracking()->true_seam;
+  out.truth.focal_points = [c = *cell] { return c.focalPoints(); };
+  out.owner = cell->shared();
   return out;
 }
 
-// The emulated cell set up for calibration (docs/emulator.md, "Calibration"): its own robot is the
-// nominal one; with robot errors, the encoder offsets of thesis 4.3.5 (the error model that also
-// turns the tool).
+// The emulated cell set up for calibration (EmulatedTestCell::createCalibration; docs/emulator.md,
+// "Calibration"): its own robot is the nominal one; with robot errors, the encoder offsets of
+// thesis 4.3.5 (the error model that also turns the tool).
 Result<CalibrationCellUnderTest> makeEmulatedCalibrationCell(const RobotSpec& arm,
                                                              const CalibrationConditions& conditions) {
-  EmulatedCalibrationCellConfig config;
-  config.robot = arm;
-  config.seed = conditions.seed;
-  config.actual_model =
-      conditions.robot_errors == RobotErrors::kPresent ? ActualModelKind::kEncoderOffsets : ActualModelKind::kNominal;
-  Result<std::unique_ptr<EmulatedCalibrationCell>> made = EmulatedCalibrationCell::create(config);
-  if (!made.ok()) return made.error();
-  const std::shared_ptr<EmulatedCalibrationCell> cell(std::move(*made));
+  const Result<EmulatedTestCell> cell = EmulatedTestCell::createCalibration(arm, conditions);
+  if (!cell.ok()) return cell.error();
+  EmulatedCalibrationCell& calibration = *cell->calibration();
   CalibrationCellUnderTest out;
-  out.devices = cell->devices();
-  out.setup = cell->setup();
-  out.truth.T_N_L = cell->truth().tools.T_N_L;
-  out.truth.T_N_S = cell->truth().tools.T_N_S;
-  out.truth.T_L_S = cell->truth().T_L_S;
-  out.key = std::string(arm.name) + " " + std::string(toString(config.actual_model)) + " seed " +
-            std::to_string(conditions.seed);
-  out.owner = cell;
+  out.devices = calibration.devices();
+  out.setup = calibration.setup();
+  out.truth.T_N_L = calibration.truth().tools.T_N_L;
+  out.truth.T_N_S = calibration.truth().tools.T_N_S;
+  out.truth.T_L_S = calibration.truth().T_L_S;
+  out.key = cell->calibrationKey();
+  out.owner = cell->shared();
   return out;
-}
-
-Result<std::unique_ptr<ISeamTracker>> makeThesisTracker(const TrackingCellUnderTest& cell) {
-  Result<std::unique_ptr<ThesisSeamTracker>> made = ThesisSeamTracker::create(cell.reference_config);
-  if (!made.ok()) return made.error();
-  return std::unique_ptr<ISeamTracker>(std::move(*made));
 }
 
 }  // namespace
@@ -164,7 +134,7 @@ INSTANTIATE_TEST_SUITE_P(emulator, CellTracking,
                                                                     return makeEmulatedTrackingCell(RobotSpec::rx90(),
                                                                                                     conditions);
                                                                   },
-                                                                  &makeThesisTracker}),
+                                                                  referenceTracker()}),
                          trackingFactoryName);
 
 }  // namespace rlw::conformance

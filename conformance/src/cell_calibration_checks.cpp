@@ -82,12 +82,8 @@ class CalibrationMemo {
       std::lock_guard<std::mutex> lock(mutex_);
       if (const auto it = asked_.find(asked); it != asked_.end()) return it->second;
     }
-    Result<CalibrationCellUnderTest> cell = param.make(conditions);
-    if (!cell.ok()) return cell.error();
-    if (cell->devices.robot == nullptr || cell->devices.clock == nullptr) {
-      return Error(ErrorKind::kInternal, "the calibration cell factory gave no robot or clock");
-    }
-    recordCell(param, *cell);
+    // The prior first, on a cell of its own made and given up before this one: a test cell served
+    // over the wire makes one cell at a time (the adapter "remote").
     std::optional<LaserToolOutput> prior;
     std::string prior_key;
     if (procedure == CalibrationProcedure::kCombined) {
@@ -101,6 +97,12 @@ class CalibrationMemo {
       prior = *output;
       prior_key = laser->cell_key;
     }
+    Result<CalibrationCellUnderTest> cell = param.make(conditions);
+    if (!cell.ok()) return cell.error();
+    if (cell->devices.robot == nullptr || cell->devices.clock == nullptr) {
+      return Error(ErrorKind::kInternal, "the calibration cell factory gave no robot or clock");
+    }
+    recordCell(param, *cell);
     // Conditions the factory makes into the same cell (its own robot and none, on an emulator) give
     // the same calibration.
     const Key key{id, procedure, cell->key, prior_key};

@@ -8,8 +8,17 @@
 #include "rlw/conformance/cell_tracking_checks.hpp"
 #include "rlw/conformance/figure_recorder.hpp"
 #include "rlw/conformance/robot_motion_suite.hpp"
+#include "rlw/tracking/thesis_seam_tracker.hpp"
 
 namespace rlw::conformance {
+
+TrackerFactory referenceTracker() {
+  return [](const TrackingCellUnderTest& cell) -> Result<std::unique_ptr<ISeamTracker>> {
+    Result<std::unique_ptr<ThesisSeamTracker>> made = ThesisSeamTracker::create(cell.reference_config);
+    if (!made.ok()) return made.error();
+    return std::unique_ptr<ISeamTracker>(std::move(*made));
+  };
+}
 
 TrackingCellFactory CellTracking::cells() const {
   const NamedTrackingCellFactory& param = GetParam();

@@ -48,6 +48,7 @@ Result<std::unique_ptr<EmulatedCalibrationCell>> EmulatedCalibrationCell::create
   cell_config.sensor.send_profile = true;
   cell_config.sensor.ideal = !config.sensor_noise;
   cell_config.seed = config.seed;
+  cell_config.time_scale = config.time_scale;
   Result<std::unique_ptr<EmulatedCell>> cell = EmulatedCell::create(cell_config);
   if (!cell.ok()) return cell.error();
   return std::unique_ptr<EmulatedCalibrationCell>(new EmulatedCalibrationCell(config, tools, std::move(*cell)));

@@ -2,7 +2,10 @@
 // (rlw/remote/remote_cell_control.hpp).
 #include "rlw/remote/remote_cell_control.hpp"
 
+#include <fmt/format.h>
+
 #include "remote_call.hpp"
+#include "test_cell_convert.hpp"
 
 namespace rlw::remote {
 
@@ -71,6 +74,101 @@ Result<SeamStart> RemoteCellControl::seamStart() {
   if (const Status s = fromReply(*connection_, read(reply->cell_seam_start().t_b_s_start(), out.T_B_S_start, "T_B_S_start"));
       !s.ok()) {
     return s.error();
+  }
+  return out;
+}
+
+Status RemoteCellControl::needsMinorVersion1(std::string_view call) const {
+  const ProtocolVersion& v = connection_->session().server_version;
+  if (v.major == 1 && v.minor < 1) {
+    return Error::format(ErrorKind::kUnsupported, "{} speaks RLW protocol {}: {} needs 1.1",
+                         connection_->describe(), v.toString(), call);
+  }
+  return {};
+}
+
+Status RemoteCellControl::resetForCalibration(const CalibrationCellConditions& setup) {
+  if (const Status s = needsMinorVersion1("a calibration cell"); !s.ok()) return s;
+  wire::Request rq;
+  wire::CellResetCalibrationRequest& m = *rq.mutable_cell_reset_calibration();
+  m.set_robot_errors(toWire(setup.robot_errors));
+  m.set_seed(setup.seed);
+  return callStatus(*connection_, rq);
+}
+
+Result<CalibrationCellKnowledge> RemoteCellControl::calibrationCell() {
+  if (const Status s = needsMinorVersion1("a calibration cell"); !s.ok()) return s.error();
+  wire::Request rq;
+  rq.mutable_cell_calibration_setup();
+  const Result<wire::Reply> reply = call(*connection_, rq);
+  if (!reply.ok()) return reply.error();
+  const wire::CellCalibrationSetupReply& r = reply->cell_calibration_setup();
+  CalibrationCellKnowledge out;
+  if (const Status s = fromReply(*connection_, read(r.setup(), out.setup, "setup")); !s.ok()) return s.error();
+  const std::pair<bool, const wire::Pose*> truth[] = {{r.truth().has_t_n_l(), &r.truth().t_n_l()},
+                                                      {r.truth().has_t_n_s(), &r.truth().t_n_s()},
+                                                      {r.truth().has_t_l_s(), &r.truth().t_l_s()}};
+  std::optional<Pose>* into[] = {&out.T_N_L, &out.T_N_S, &out.T_L_S};
+  const char* names[] = {"truth.T_N_L", "truth.T_N_S", "truth.T_L_S"};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!truth[i].first) continue;
+    Pose pose;
+    if (const Status s = fromReply(*connection_, read(*truth[i].second, pose, names[i])); !s.ok()) return s.error();
+    *into[i] = pose;
+  }
+  out.key = r.cell_key();
+  return out;
+}
+
+Status RemoteCellControl::resetForTracking(const TrackingCellConditions& setup) {
+  if (const Status s = needsMinorVersion1("a tracking cell"); !s.ok()) return s;
+  wire::Request rq;
+  wire::CellResetTrackingRequest& m = *rq.mutable_cell_reset_tracking();
+  m.set_seam(toWire(setup.seam));
+  m.set_robot_errors(toWire(setup.robot_errors));
+  m.set_compensate(setup.compensate);
+  m.set_reorder_fraction(setup.reorder_fraction);
+  m.set_loss_fraction(setup.loss_fraction);
+  return callStatus(*connection_, rq);
+}
+
+Result<TrackingCellKnowledge> RemoteCellControl::trackingCell() {
+  if (const Status s = needsMinorVersion1("a tracking cell"); !s.ok()) return s.error();
+  wire::Request rq;
+  rq.mutable_cell_tracking_job();
+  const Result<wire::Reply> reply = call(*connection_, rq);
+  if (!reply.ok()) return reply.error();
+  const wire::CellTrackingJobReply& r = reply->cell_tracking_job();
+  TrackingCellKnowledge out;
+  if (const Status s = fromReply(*connection_, read(r.job(), out.job, "job")); !s.ok()) return s.error();
+  if (const Status s = fromReply(*connection_, read(r.reference_config(), out.reference_config, "reference_config"));
+      !s.ok()) {
+    return s.error();
+  }
+  if (r.has_true_seam()) {
+    Result<SeamModel> seam = read(r.true_seam(), "true_seam");
+    if (!seam.ok()) return fromReply(*connection_, seam.error()).error();
+    out.true_seam = std::move(*seam);
+  }
+  return out;
+}
+
+Result<std::vector<FocalSample>> RemoteCellControl::trueFocalPoints() {
+  if (const Status s = needsMinorVersion1("the truth of a tracking cell"); !s.ok()) return s.error();
+  std::vector<FocalSample> out;
+  for (;;) {
+    wire::Request rq;
+    rq.mutable_cell_true_focal_points()->set_from(out.size());
+    const Result<wire::Reply> reply = call(*connection_, rq);
+    if (!reply.ok()) return reply.error();
+    const wire::CellTrueFocalPointsReply& r = reply->cell_true_focal_points();
+    for (const wire::FocalSample& w : r.samples()) read(w, out.emplace_back());
+    if (out.size() >= r.total()) break;
+    if (r.samples().empty()) {
+      return fromReply(*connection_, Error::format(ErrorKind::kInvalidArgument,
+                                                   "the server says {} focal samples and sends none after {}",
+                                                   r.total(), out.size())).error();
+    }
   }
   return out;
 }

@@ -25,6 +25,17 @@ Result<std::optional<TrueAcquisition>> ServedCell::trueAcquisition(std::uint64_t
 }
 Result<std::uint64_t> ServedCell::trueResultsLost() { return noControls("truth"); }
 Result<SeamStart> ServedCell::seamStart() { return noControls("seam to start on"); }
+Status ServedCell::resetForCalibration(const CalibrationCellConditions& conditions) {
+  (void)conditions;
+  return noControls("calibration cell to make");
+}
+Result<CalibrationCellKnowledge> ServedCell::calibrationCell() { return noControls("calibration setup"); }
+Status ServedCell::resetForTracking(const TrackingCellConditions& conditions) {
+  (void)conditions;
+  return noControls("tracking cell to make");
+}
+Result<TrackingCellKnowledge> ServedCell::trackingCell() { return noControls("tracking job"); }
+Result<std::vector<FocalSample>> ServedCell::trueFocalPoints() { return noControls("truth of where the laser fired"); }
 
 std::string Services::describe() const {
   std::string out;

@@ -186,6 +186,12 @@ class ServerCore {
   Status unsupported(const Connection& c, std::string_view what) const;
   void beginSleep(Connection& c, const wire::Request& request, wire::Reply& reply);
   Status resetCell(const Connection& c, const wire::CellResetRequest& request);
+  Status resetCalibrationCell(const Connection& c, const wire::CellResetCalibrationRequest& request);
+  Status resetTrackingCell(const Connection& c, const wire::CellResetTrackingRequest& request);
+  /// `make` replaces the cell; on success the stream histories and every cursor start afresh.
+  Status afterReset(const Connection& c, const Status& made);
+  /// The test-cell calls of protocol 1.1 (the calibration and tracking cells).
+  void dispatchTestCell(Connection& c, const wire::Request& rq, wire::Reply& reply);
   std::size_t drainLimit(std::size_t per_entry_bytes) const;
 
   ServedCell* cell_;

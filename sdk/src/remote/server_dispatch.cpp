@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "server_core.hpp"
+#include "test_cell_convert.hpp"
 #include "wire_convert.hpp"
 
 namespace rlw::remote::detail {
@@ -15,6 +16,7 @@ constexpr std::uint64_t kHourNs = 3'600'000'000'000;
 constexpr std::size_t kJointSampleBytes = 256;
 constexpr std::size_t kTriggerEventBytes = 32;
 constexpr std::size_t kFrameReserveBytes = 256;
+constexpr std::size_t kFocalSampleBytes = 48;
 
 Status readPoints(const google::protobuf::RepeatedPtrField<wire::PathPoint>& in, std::vector<PathPoint>& out) {
   out.resize(static_cast<std::size_t>(in.size()));
@@ -95,7 +97,39 @@ Status ServerCore::resetCell(const Connection& c, const wire::CellResetRequest& 
   CellSetup setup;
   if (request.has_delay_ms()) setup.delay_ms = request.delay_ms();
   setup.loss_fraction = request.loss_fraction();
-  if (const Status s = cell_->reset(setup); !s.ok()) return s;
+  return afterReset(c, cell_->reset(setup));
+}
+
+Status ServerCore::resetCalibrationCell(const Connection& c, const wire::CellResetCalibrationRequest& request) {
+  CalibrationCellConditions setup;
+  if (const Status s = read(request.robot_errors(), setup.robot_errors, "cell_reset_calibration.robot_errors"); !s.ok()) {
+    return s;
+  }
+  setup.seed = request.seed();
+  return afterReset(c, cell_->resetForCalibration(setup));
+}
+
+Status ServerCore::resetTrackingCell(const Connection& c, const wire::CellResetTrackingRequest& request) {
+  TrackingCellConditions setup;
+  if (const Status s = read(request.seam(), setup.seam, "cell_reset_tracking.seam"); !s.ok()) return s;
+  if (const Status s = read(request.robot_errors(), setup.robot_errors, "cell_reset_tracking.robot_errors"); !s.ok()) {
+    return s;
+  }
+  const std::pair<const char*, double> fractions[] = {{"reorder_fraction", request.reorder_fraction()},
+                                                      {"loss_fraction", request.loss_fraction()}};
+  for (const auto& [name, value] : fractions) {
+    if (!(value >= 0.0 && value < 1.0)) {
+      return Error::format(ErrorKind::kInvalidArgument, "cell_reset_tracking.{} {} is outside [0, 1)", name, value);
+    }
+  }
+  setup.compensate = request.compensate();
+  setup.reorder_fraction = request.reorder_fraction();
+  setup.loss_fraction = request.loss_fraction();
+  return afterReset(c, cell_->resetForTracking(setup));
+}
+
+Status ServerCore::afterReset(const Connection& c, const Status& made) {
+  if (!made.ok()) return made;
   joints_.clear();
   triggers_.clear();
   results_.clear();
@@ -440,6 +474,11 @@ void ServerCore::dispatch(Connection& c, const wire::Request& rq, wire::Reply& r
     case R::kCellTrueAcquisition:
     case R::kCellTrueResultsLost:
     case R::kCellSeamStart:
+    case R::kCellResetCalibration:
+    case R::kCellCalibrationSetup:
+    case R::kCellResetTracking:
+    case R::kCellTrackingJob:
+    case R::kCellTrueFocalPoints:
       break;
 
     case R::kHello:
@@ -487,6 +526,60 @@ void ServerCore::dispatch(Connection& c, const wire::Request& rq, wire::Reply& r
       if (fail(start.ok() ? Status{} : Status(start.error()))) return;
       write(start->sensor_tool, *reply.mutable_cell_seam_start()->mutable_sensor_tool());
       write(start->T_B_S_start, *reply.mutable_cell_seam_start()->mutable_t_b_s_start());
+      return;
+    }
+    default:
+      return dispatchTestCell(c, rq, reply);
+  }
+}
+
+void ServerCore::dispatchTestCell(Connection& c, const wire::Request& rq, wire::Reply& reply) {
+  using R = wire::Request;
+  const auto fail = [&](const Status& s) {
+    if (!s.ok()) write(s.error(), *reply.mutable_error());
+    return !s.ok();
+  };
+  switch (rq.call_case()) {
+    case R::kCellResetCalibration:
+      if (fail(requireOwner(c, "resetForCalibration")) || fail(resetCalibrationCell(c, rq.cell_reset_calibration()))) {
+        return;
+      }
+      reply.mutable_cell_reset_calibration();
+      return;
+    case R::kCellCalibrationSetup: {
+      const Result<CalibrationCellKnowledge> known = cell_->calibrationCell();
+      if (fail(known.ok() ? Status{} : Status(known.error()))) return;
+      wire::CellCalibrationSetupReply& out = *reply.mutable_cell_calibration_setup();
+      write(known->setup, *out.mutable_setup());
+      if (known->T_N_L) write(*known->T_N_L, *out.mutable_truth()->mutable_t_n_l());
+      if (known->T_N_S) write(*known->T_N_S, *out.mutable_truth()->mutable_t_n_s());
+      if (known->T_L_S) write(*known->T_L_S, *out.mutable_truth()->mutable_t_l_s());
+      out.set_cell_key(known->key);
+      return;
+    }
+    case R::kCellResetTracking:
+      if (fail(requireOwner(c, "resetForTracking")) || fail(resetTrackingCell(c, rq.cell_reset_tracking()))) return;
+      reply.mutable_cell_reset_tracking();
+      return;
+    case R::kCellTrackingJob: {
+      const Result<TrackingCellKnowledge> known = cell_->trackingCell();
+      if (fail(known.ok() ? Status{} : Status(known.error()))) return;
+      wire::CellTrackingJobReply& out = *reply.mutable_cell_tracking_job();
+      write(known->job, *out.mutable_job());
+      write(known->reference_config, *out.mutable_reference_config());
+      if (known->true_seam) write(*known->true_seam, *out.mutable_true_seam());
+      return;
+    }
+    case R::kCellTrueFocalPoints: {
+      const Result<std::vector<FocalSample>> focal = cell_->trueFocalPoints();
+      if (fail(focal.ok() ? Status{} : Status(focal.error()))) return;
+      wire::CellTrueFocalPointsReply& out = *reply.mutable_cell_true_focal_points();
+      out.set_total(focal->size());
+      const std::uint64_t from = rq.cell_true_focal_points().from();
+      const std::size_t limit = drainLimit(kFocalSampleBytes);
+      for (std::uint64_t i = from; i < focal->size() && i - from < limit; ++i) {
+        write((*focal)[static_cast<std::size_t>(i)], *out.add_samples());
+      }
       return;
     }
     default:

@@ -14,14 +14,6 @@ Status invalid(std::string_view what, std::string_view problem) {
   return Error::format(ErrorKind::kInvalidArgument, "{} {}", what, problem);
 }
 
-void writeVector(const Eigen::Vector3d& in, wire::Vector3& out) {
-  out.set_x(in.x());
-  out.set_y(in.y());
-  out.set_z(in.z());
-}
-
-Eigen::Vector3d readVector(const wire::Vector3& in) { return {in.x(), in.y(), in.z()}; }
-
 void writeAmounts(const FeatureAmounts& in, wire::FeatureAmounts& out) {
   out.set_sx_mm(in.sx_mm);
   out.set_sy_mm(in.sy_mm);
@@ -58,14 +50,23 @@ Status readStopReason(int in, StopReason& out, std::string_view what) {
   return Error::format(ErrorKind::kInvalidArgument, "{} is {}: not a stop reason (0 … 5)", what, in);
 }
 
+
+}  // namespace
+
+void writeVector(const Eigen::Vector3d& in, wire::Vector3& out) {
+  out.set_x(in.x());
+  out.set_y(in.y());
+  out.set_z(in.z());
+}
+
+Eigen::Vector3d readVector(const wire::Vector3& in) { return {in.x(), in.y(), in.z()}; }
+
 std::string child(std::string_view what, std::string_view name) {
   std::string out(what);
   out += '.';
   out += name;
   return out;
 }
-
-}  // namespace
 
 wire::ErrorKind toWire(ErrorKind kind) noexcept {
   switch (kind) {
@@ -256,16 +257,19 @@ void write(const SensorResult& in, wire::SensorResult& out) {
 void write(const SensorInfo& in, wire::SensorInfo& out) {
   out.set_adapter_name(in.adapter_name);
   out.set_adapter_version(in.adapter_version);
-  wire::LaserLineSensorSpec& s = *out.mutable_spec();
-  s.set_stand_off_mm(in.spec.stand_off_mm);
-  s.set_scan_line_mm(in.spec.scan_line_mm);
-  s.set_height_range_mm(in.spec.height_range_mm);
-  s.set_diode_angle_rad(in.spec.diode_angle_rad);
-  s.set_frame_rate_hz(in.spec.frame_rate_hz);
-  s.set_image_columns_px(in.spec.image_columns_px);
-  s.set_image_rows_px(in.spec.image_rows_px);
-  writeAmounts(in.spec.noise, *s.mutable_noise());
-  writeAmounts(in.spec.quantisation, *s.mutable_quantisation());
+  write(in.spec, *out.mutable_spec());
+}
+
+void write(const LaserLineSensorSpec& in, wire::LaserLineSensorSpec& s) {
+  s.set_stand_off_mm(in.stand_off_mm);
+  s.set_scan_line_mm(in.scan_line_mm);
+  s.set_height_range_mm(in.height_range_mm);
+  s.set_diode_angle_rad(in.diode_angle_rad);
+  s.set_frame_rate_hz(in.frame_rate_hz);
+  s.set_image_columns_px(in.image_columns_px);
+  s.set_image_rows_px(in.image_rows_px);
+  writeAmounts(in.noise, *s.mutable_noise());
+  writeAmounts(in.quantisation, *s.mutable_quantisation());
 }
 
 void write(const LaserStatus& in, wire::LaserStatus& out) {
@@ -479,16 +483,19 @@ Status read(const wire::SensorResult& in, SensorResult& out, std::string_view wh
 void read(const wire::SensorInfo& in, SensorInfo& out) noexcept {
   out.adapter_name = in.adapter_name();
   out.adapter_version = in.adapter_version();
-  const wire::LaserLineSensorSpec& s = in.spec();
-  out.spec.stand_off_mm = s.stand_off_mm();
-  out.spec.scan_line_mm = s.scan_line_mm();
-  out.spec.height_range_mm = s.height_range_mm();
-  out.spec.diode_angle_rad = s.diode_angle_rad();
-  out.spec.frame_rate_hz = s.frame_rate_hz();
-  out.spec.image_columns_px = s.image_columns_px();
-  out.spec.image_rows_px = s.image_rows_px();
-  out.spec.noise = readAmounts(s.noise());
-  out.spec.quantisation = readAmounts(s.quantisation());
+  read(in.spec(), out.spec);
+}
+
+void read(const wire::LaserLineSensorSpec& s, LaserLineSensorSpec& out) noexcept {
+  out.stand_off_mm = s.stand_off_mm();
+  out.scan_line_mm = s.scan_line_mm();
+  out.height_range_mm = s.height_range_mm();
+  out.diode_angle_rad = s.diode_angle_rad();
+  out.frame_rate_hz = s.frame_rate_hz();
+  out.image_columns_px = s.image_columns_px();
+  out.image_rows_px = s.image_rows_px();
+  out.noise = readAmounts(s.noise());
+  out.quantisation = readAmounts(s.quantisation());
 }
 
 void read(const wire::LaserStatus& in, LaserStatus& out) noexcept {

@@ -7,6 +7,7 @@
 // Whether every double is finite is checked before, for the whole request (finite_check.hpp).
 #pragma once
 
+#include <string>
 #include <string_view>
 
 #include "rlw/core/result.hpp"
@@ -20,6 +21,11 @@ namespace rlw::remote::detail {
 
 namespace wire = ::rlw::protocol::v1;
 using WireDoubles = google::protobuf::RepeatedField<double>;
+
+/// "what.name", the name of a field within `what` for an error message.
+std::string child(std::string_view what, std::string_view name);
+void writeVector(const Eigen::Vector3d& in, wire::Vector3& out);
+Eigen::Vector3d readVector(const wire::Vector3& in);
 
 wire::ErrorKind toWire(ErrorKind kind) noexcept;
 /// An unknown kind reads as kInternal.
@@ -44,6 +50,7 @@ void write(const JointSample& in, wire::JointSample& out);
 void write(const TriggerEvent& in, wire::TriggerEvent& out);
 void write(const SensorFeatures& in, wire::SensorFeatures& out);
 void write(const SensorResult& in, wire::SensorResult& out);
+void write(const LaserLineSensorSpec& in, wire::LaserLineSensorSpec& out);
 void write(const SensorInfo& in, wire::SensorInfo& out);
 void write(const LaserStatus& in, wire::LaserStatus& out);
 void write(const CameraInfo& in, wire::CameraInfo& out);
@@ -66,6 +73,7 @@ Status read(const wire::JointSample& in, JointSample& out, std::string_view what
 void read(const wire::TriggerEvent& in, TriggerEvent& out) noexcept;
 void read(const wire::SensorFeatures& in, SensorFeatures& out) noexcept;
 Status read(const wire::SensorResult& in, SensorResult& out, std::string_view what);
+void read(const wire::LaserLineSensorSpec& in, LaserLineSensorSpec& out) noexcept;
 void read(const wire::SensorInfo& in, SensorInfo& out) noexcept;
 void read(const wire::LaserStatus& in, LaserStatus& out) noexcept;
 void read(const wire::CameraInfo& in, CameraInfo& out) noexcept;

@@ -291,7 +291,7 @@ TEST(RemoteFaults, AClientRefusesAServerOfAnotherMajorVersionNamingBoth) {
   fake.join();
   ASSERT_FALSE(refused.ok());
   EXPECT_EQ(refused.error().kind(), ErrorKind::kUnsupported);
-  EXPECT_NE(refused.error().message().find("speaks RLW protocol 2.3 and this client 1.0"), std::string_view::npos)
+  EXPECT_NE(refused.error().message().find("speaks RLW protocol 2.3 and this client " + kProtocolVersion.toString()), std::string_view::npos)
       << refused.error().message();
   // And one that refuses this client first, saying its version.
   wire::Reply mismatch;
@@ -304,7 +304,7 @@ TEST(RemoteFaults, AClientRefusesAServerOfAnotherMajorVersionNamingBoth) {
   ::close(fd);
   ASSERT_FALSE(refused_too.ok());
   EXPECT_EQ(refused_too.error().kind(), ErrorKind::kUnsupported);
-  EXPECT_NE(refused_too.error().message().find("0.9 and this client 1.0"), std::string_view::npos);
+  EXPECT_NE(refused_too.error().message().find("0.9 and this client " + kProtocolVersion.toString()), std::string_view::npos);
 }
 
 TEST(RemoteFaults, BeyondLoopbackAServerNeedsATokenAndAClientTheRightOne) {

@@ -104,8 +104,8 @@ TEST(ServerCore, AnotherMajorVersionIsRefusedNamingBoth) {
   const std::vector<wire::Reply> replies = client.sendBytes(frameOf(hello));
   ASSERT_EQ(protocolErrorOf(replies), wire::PROTOCOL_ERROR_VERSION_MISMATCH);
   const std::string& m = replies[0].protocol_error().message();
-  EXPECT_NE(m.find("2.0"), std::string::npos) << m;
-  EXPECT_NE(m.find("1.0"), std::string::npos) << m;
+  EXPECT_NE(m.find(ProtocolVersion{kProtocolVersion.major + 1, kProtocolVersion.minor}.toString()), std::string::npos) << m;
+  EXPECT_NE(m.find(kProtocolVersion.toString()), std::string::npos) << m;
   EXPECT_EQ(replies[0].protocol_error().server_protocol_major(), kProtocolVersion.major);
 }
 
@@ -362,6 +362,10 @@ std::vector<wire::Request> numericRequests(EmulatedCell& cell) {
     r.mutable_cell_reset()->set_delay_ms(5.0);
     r.mutable_cell_reset()->set_loss_fraction(0.1);
   }));
+  out.push_back(request([](wire::Request& r) {
+    r.mutable_cell_reset_tracking()->set_reorder_fraction(0.03);
+    r.mutable_cell_reset_tracking()->set_loss_fraction(0.02);
+  }));
   return out;
 }
 
@@ -617,6 +621,138 @@ TEST(ServerCore, AShutdownBringsTheRobotToRestAndSwitchesItsPowerOff) {
   EXPECT_EQ(s.last_stop, StopReason::kStopRequested);
   EXPECT_EQ(protocolErrorOf(owner.collect()), wire::PROTOCOL_ERROR_SHUTDOWN);
   EXPECT_TRUE(c.logged("the robot is at rest"));
+}
+
+// ---- the calibration and tracking cells (protocol 1.1) ---------------------------------------
+
+// A test cell that makes no cell: it records the resets it is asked for and has a weld record of
+// its own, so that what the server checks before a reset, and how it pages the truth, can be seen.
+class RecordingTestCell final : public ServedCell {
+ public:
+  explicit RecordingTestCell(EmulatedCell& cell) : cell_(cell) {}
+  std::string name() const override { return "recording"; }
+  IRobot* robot() override { return &cell_.robot(); }
+  ILaser* laser() override { return &cell_.laser(); }
+  IClock* clock() override { return &cell_; }
+  ICamera* camera() override { return nullptr; }
+  ISensor* sensor() override { return &cell_.sensor(); }
+  bool offersCellControl() const override { return true; }
+  Status resetForCalibration(const CalibrationCellConditions& setup) override {
+    calibration_resets.push_back(setup);
+    return {};
+  }
+  Status resetForTracking(const TrackingCellConditions& setup) override {
+    tracking_resets.push_back(setup);
+    return {};
+  }
+  Result<std::vector<FocalSample>> trueFocalPoints() override { return focal; }
+
+  std::vector<CalibrationCellConditions> calibration_resets;
+  std::vector<TrackingCellConditions> tracking_resets;
+  std::vector<FocalSample> focal;
+
+ private:
+  EmulatedCell& cell_;
+};
+
+TEST(ServerCore, TheCalibrationAndTrackingCellsAreUnsupportedByACellThatIsNoTestCell) {
+  CoreCell c;
+  CoreClient owner(*c.core);
+  ASSERT_TRUE(owner.hello().has_hello());
+  ASSERT_TRUE(owner.call(request([](wire::Request& r) { r.mutable_acquire_ownership(); })).has_acquire_ownership());
+  for (const wire::Request& r : std::vector<wire::Request>{
+           request([](wire::Request& x) { x.mutable_cell_reset_calibration()->set_seed(3); }),
+           request([](wire::Request& x) { x.mutable_cell_calibration_setup(); }),
+           request([](wire::Request& x) { x.mutable_cell_reset_tracking(); }),
+           request([](wire::Request& x) { x.mutable_cell_tracking_job(); }),
+           request([](wire::Request& x) { x.mutable_cell_true_focal_points(); }),
+       }) {
+    const wire::Reply reply = owner.call(r);
+    ASSERT_EQ(errorOf(reply), ErrorKind::kUnsupported) << r.ShortDebugString();
+    EXPECT_NE(reply.error().message().find("this port offers no test-cell controls"), std::string::npos)
+        << reply.error().message();
+  }
+}
+
+TEST(ServerCore, ABadCalibrationOrTrackingResetIsRefusedNamingTheFieldAndMakesNoCell) {
+  std::unique_ptr<EmulatedCell> cell = std::move(*EmulatedCell::create(EmulatedCellConfig::defaults()));
+  RecordingTestCell served(*cell);
+  detail::CoreConfig config;
+  config.time_mode = TimeMode::kLockstep;
+  config.max_frame_bytes = 4096;  // (4096 - 256) / 48 = 80 focal samples a reply
+  ServerCore core(served, config);
+  core.addListener(Services::robotPort(), "robot port");
+  CoreClient owner(core);
+  ASSERT_TRUE(owner.hello().has_hello());
+  CoreClient observer(core);
+  ASSERT_TRUE(observer.hello().has_hello());
+  ASSERT_TRUE(owner.call(request([](wire::Request& r) { r.mutable_acquire_ownership(); })).has_acquire_ownership());
+
+  EXPECT_EQ(errorOf(observer.call(request([](wire::Request& r) { r.mutable_cell_reset_calibration(); }))),
+            ErrorKind::kRefused);
+  EXPECT_EQ(errorOf(observer.call(request([](wire::Request& r) { r.mutable_cell_reset_tracking(); }))),
+            ErrorKind::kRefused);
+  const std::pair<wire::Request, std::string> bad[] = {
+      {request([](wire::Request& r) { r.mutable_cell_reset_calibration()->set_robot_errors(static_cast<wire::CellRobotErrors>(7)); }),
+       "cell_reset_calibration.robot_errors is 7: not a robot-errors value"},
+      {request([](wire::Request& r) { r.mutable_cell_reset_tracking()->set_seam(static_cast<wire::StandardSeam>(9)); }),
+       "cell_reset_tracking.seam is 9: not a standard seam"},
+      {request([](wire::Request& r) { r.mutable_cell_reset_tracking()->set_robot_errors(static_cast<wire::ActualModelKind>(-1)); }),
+       "cell_reset_tracking.robot_errors is -1: not a robot error model"},
+      {request([](wire::Request& r) { r.mutable_cell_reset_tracking()->set_reorder_fraction(1.0); }),
+       "cell_reset_tracking.reorder_fraction 1 is outside [0, 1)"},
+      {request([](wire::Request& r) { r.mutable_cell_reset_tracking()->set_loss_fraction(-0.5); }),
+       "cell_reset_tracking.loss_fraction -0.5 is outside [0, 1)"},
+  };
+  for (const auto& [r, words] : bad) {
+    const wire::Reply reply = owner.call(r);
+    ASSERT_EQ(errorOf(reply), ErrorKind::kInvalidArgument) << r.ShortDebugString();
+    EXPECT_NE(reply.error().message().find(words), std::string::npos) << reply.error().message();
+  }
+  EXPECT_TRUE(served.calibration_resets.empty());
+  EXPECT_TRUE(served.tracking_resets.empty());
+
+  ASSERT_TRUE(owner.call(request([](wire::Request& r) {
+                     r.mutable_cell_reset_calibration()->set_robot_errors(wire::CELL_ROBOT_ERRORS_PRESENT);
+                     r.mutable_cell_reset_calibration()->set_seed(17);
+                   }))
+                  .has_cell_reset_calibration());
+  ASSERT_EQ(served.calibration_resets.size(), 1U);
+  EXPECT_EQ(served.calibration_resets[0].robot_errors, RobotErrors::kPresent);
+  EXPECT_EQ(served.calibration_resets[0].seed, 17U);
+  ASSERT_TRUE(owner.call(request([](wire::Request& r) {
+                     wire::CellResetTrackingRequest& t = *r.mutable_cell_reset_tracking();
+                     t.set_seam(wire::STANDARD_SEAM_LINE);
+                     t.set_robot_errors(wire::ACTUAL_MODEL_KIND_LINK_ANGLES);
+                     t.set_compensate(true);
+                     t.set_reorder_fraction(0.03);
+                     t.set_loss_fraction(0.02);
+                   }))
+                  .has_cell_reset_tracking());
+  ASSERT_EQ(served.tracking_resets.size(), 1U);
+  EXPECT_EQ(served.tracking_resets[0].seam, StandardSeam::kLine);
+  EXPECT_EQ(served.tracking_resets[0].robot_errors, ActualModelKind::kLinkAngles);
+  EXPECT_TRUE(served.tracking_resets[0].compensate);
+  EXPECT_EQ(served.tracking_resets[0].reorder_fraction, 0.03);
+  EXPECT_EQ(served.tracking_resets[0].loss_fraction, 0.02);
+
+  // The truth of where the laser fired comes in pages that fit the frame, from where the client asks.
+  for (int i = 0; i < 1000; ++i) served.focal.push_back({static_cast<Nanoseconds>(i) * 4'000'000, Eigen::Vector3d(i, 0.5 * i, -1.0)});
+  const auto focalFrom = [&](std::uint64_t from) {
+    return owner.call(request([from](wire::Request& r) { r.mutable_cell_true_focal_points()->set_from(from); }));
+  };
+  const wire::Reply first = focalFrom(0);
+  ASSERT_TRUE(first.has_cell_true_focal_points()) << first.ShortDebugString();
+  EXPECT_EQ(first.cell_true_focal_points().total(), 1000U);
+  EXPECT_EQ(first.cell_true_focal_points().samples_size(), 80);
+  const wire::Reply last = focalFrom(960);
+  ASSERT_EQ(last.cell_true_focal_points().samples_size(), 40);
+  EXPECT_EQ(last.cell_true_focal_points().samples(39).t_ns(), Nanoseconds{999} * 4'000'000);
+  EXPECT_EQ(last.cell_true_focal_points().samples(39).focal_point_mm().y(), 499.5);
+  EXPECT_EQ(focalFrom(5000).cell_true_focal_points().samples_size(), 0);
+  // A cell that has not been made one says so: not a silent, empty answer.
+  const wire::Reply job = observer.call(request([](wire::Request& r) { r.mutable_cell_tracking_job(); }));
+  EXPECT_EQ(errorOf(job), ErrorKind::kUnsupported);
 }
 
 }  // namespace

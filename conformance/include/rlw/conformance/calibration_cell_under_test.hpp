@@ -22,6 +22,7 @@
 #include <string>
 
 #include "rlw/calibration/calibration_cell.hpp"
+#include "rlw/calibration/calibration_cell_conditions.hpp"
 #include "rlw/calibration/calibration_procedure.hpp"
 #include "rlw/calibration/calibration_setup.hpp"
 #include "rlw/calibration/i_calibration.hpp"
@@ -49,16 +50,8 @@ struct CalibrationCellUnderTest {
   std::shared_ptr<void> owner;
 };
 
-/// Whether the robot has geometric errors (thesis 3.5.3): its own (a real robot always has some),
-/// none (an emulator's nominal robot), or some (an emulator's actual model).
-enum class RobotErrors { kCellsOwn, kNone, kPresent };
-
-struct CalibrationConditions {
-  RobotErrors robot_errors = RobotErrors::kCellsOwn;
-  /// The seed of the cell's noise (sensor, camera, encoders); a real cell ignores it, its own noise
-  /// being different every run anyway.
-  std::uint64_t seed = 1;
-};
+/// What a check asks of a cell: robot errors and the noise seed (rlw::CalibrationCellConditions).
+using CalibrationConditions = CalibrationCellConditions;
 
 /// Makes a fresh cell at rest under the conditions; kUnsupported for conditions it cannot make.
 using CalibrationCellFactory = std::function<Result<CalibrationCellUnderTest>(const CalibrationConditions&)>;

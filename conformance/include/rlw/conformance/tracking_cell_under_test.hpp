@@ -29,6 +29,7 @@
 #include "rlw/seam/standard_seam.hpp"
 #include "rlw/tracking/i_seam_tracker.hpp"
 #include "rlw/tracking/seam_tracker_config.hpp"
+#include "rlw/tracking/tracking_cell_conditions.hpp"
 #include "rlw/tracking/tracking_run.hpp"
 #include "rlw/tracking/weld_score.hpp"
 
@@ -56,26 +57,16 @@ struct TrackingCellUnderTest {
   std::shared_ptr<void> owner;
 };
 
-/// What a check asks of a cell. A factory that cannot make it returns kUnsupported (the check is
-/// then skipped with that reason).
-struct TrackingCellConditions {
-  /// The test seam: line or curved sine (thesis 6.6.6); the cell places it, a few millimetres off
-  /// the nominal trajectory it gives in the job.
-  StandardSeam seam = StandardSeam::kCurvedSine;
-  /// The arm's geometric errors (an emulator sets them; a real arm has its own: kUnsupported for
-  /// anything but kNominal, which then means "as it is").
-  ActualModelKind robot_errors = ActualModelKind::kNominal;
-  /// The controller's first-order IGM correction with an identified model (thesis 7.2).
-  bool compensate = false;
-  /// Result packets reordered and lost on the way back.
-  double reorder_fraction = 0.0;
-  double loss_fraction = 0.0;
-};
+// What a check asks of a cell is rlw::TrackingCellConditions (rlw/tracking/
+// tracking_cell_conditions.hpp). A factory that cannot make it returns kUnsupported (the check is
+// then skipped with that reason).
 
 using TrackingCellFactory = std::function<Result<TrackingCellUnderTest>(const TrackingCellConditions&)>;
 /// Makes the tracker to certify for a cell (the reference: ThesisSeamTracker with the cell's
 /// reference_config).
 using TrackerFactory = std::function<Result<std::unique_ptr<ISeamTracker>>(const TrackingCellUnderTest&)>;
+/// The reference: the thesis' tracker (ThesisSeamTracker) with the cell's reference_config.
+TrackerFactory referenceTracker();
 
 /// The parameter of Cell.Tracking: tests are named "<robot adapter>/CellTracking.<Check>/
 /// <robot>_<tracker>_with_<sensor>". Names are letters, digits and underscores (the sensor's letters

@@ -46,6 +46,8 @@ class ActualRobotModel {
 
   ActualModelKind kind() const noexcept { return kind_; }
   const MdhChain& chain() const noexcept { return chain_; }
+  /// The nominal chain the errors are measured from (MdhChain::nominal of the nominal geometry).
+  const MdhChain& nominalChain() const noexcept { return nominal_; }
   /// The actual flange pose T_B_N^a for joint positions q.
   Pose dgm(const JointVector& q) const noexcept { return chain_.dgm(q); }
   /// Parameter differences from the nominal chain, link by link.

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string_view>
+#include <vector>
 
 #include "rlw/remote/connection.hpp"
 #include "rlw/remote/served_cell.hpp"
@@ -33,7 +35,24 @@ class RemoteCellControl {
   /// The sensor tool and the sensor frame over a straight seam for the sine experiment.
   Result<SeamStart> seamStart();
 
+  // Protocol 1.1: the calibration and tracking cells. kUnsupported from a server of 1.0 (which
+  // would not know the calls) and from a cell that cannot make them.
+  /// A fresh calibration cell at rest under the conditions, its camera on the robot port. Owner only.
+  Status resetForCalibration(const CalibrationCellConditions& conditions);
+  /// The calibration cell's setup (what its host knows), its truth and its key.
+  Result<CalibrationCellKnowledge> calibrationCell();
+  /// A fresh tracking cell at rest under the conditions. Owner only.
+  Status resetForTracking(const TrackingCellConditions& conditions);
+  /// The tracking cell's job, the reference tracker's parameters and the true seam.
+  Result<TrackingCellKnowledge> trackingCell();
+  /// Where the laser's focal point really was, every cycle it fired since the cell was made (as
+  /// many frames as it takes).
+  Result<std::vector<FocalSample>> trueFocalPoints();
+
  private:
+  /// kUnsupported, naming the call, when the server speaks a protocol older than 1.1.
+  Status needsMinorVersion1(std::string_view call) const;
+
   std::shared_ptr<Connection> connection_;
 };
 

@@ -10,7 +10,10 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "rlw/calibration/calibration_cell_conditions.hpp"
+#include "rlw/calibration/calibration_setup.hpp"
 #include "rlw/core/result.hpp"
 #include "rlw/core/units.hpp"
 #include "rlw/interfaces/i_camera.hpp"
@@ -18,12 +21,18 @@
 #include "rlw/interfaces/i_laser.hpp"
 #include "rlw/interfaces/i_robot.hpp"
 #include "rlw/interfaces/i_sensor.hpp"
+#include "rlw/kinematics/actual_robot_model.hpp"
 #include "rlw/motion/tool.hpp"
+#include "rlw/seam/seam_model.hpp"
 #include "rlw/sensor/sensor_features.hpp"
+#include "rlw/tracking/seam_tracker_config.hpp"
+#include "rlw/tracking/tracking_cell_conditions.hpp"
+#include "rlw/tracking/tracking_run.hpp"
+#include "rlw/tracking/weld_score.hpp"
 
 namespace rlw::remote {
 
-/// The conditions of a fresh test cell (as the conformance suite's Cell.Sync checks ask for them).
+/// The conditions of a fresh sync test cell (as the conformance suite's Cell.Sync checks ask for them).
 struct CellSetup {
   /// The sensor's mean delay ΔT from trigger to image, ms; nullopt: the cell's own.
   std::optional<double> delay_ms;
@@ -43,6 +52,26 @@ struct TrueAcquisition {
 struct SeamStart {
   Tool sensor_tool;
   Pose T_B_S_start;
+};
+
+/// What the host of a calibration cell knows (the nominal tools, where the objects stand) and the
+/// tools as really mounted, where the cell knows them; `key` names the cell made ("rx90 nominal
+/// seed 3"): two cells with the same key are the same cell.
+struct CalibrationCellKnowledge {
+  CalibrationSetup setup;
+  std::optional<Pose> T_N_L;
+  std::optional<Pose> T_N_S;
+  std::optional<Pose> T_L_S;
+  std::string key;
+};
+
+/// What the host of a tracking cell knows — the job (without its progress callback) and the
+/// reference tracker's parameters for the seam — and the seam as it really lies, where the cell
+/// knows it.
+struct TrackingCellKnowledge {
+  TrackingJob job;
+  SeamTrackerConfig reference_config;
+  std::optional<SeamModel> true_seam;
 };
 
 class ServedCell {
@@ -70,6 +99,20 @@ class ServedCell {
   virtual Result<std::optional<TrueAcquisition>> trueAcquisition(std::uint64_t index);
   virtual Result<std::uint64_t> trueResultsLost();
   virtual Result<SeamStart> seamStart();
+
+  // Since protocol 1.1: the calibration and tracking cells. A cell that cannot make them leaves
+  // these as they are: kUnsupported.
+  /// Replaces the cell by a fresh calibration cell at rest, its camera served; nothing changes on
+  /// an error.
+  virtual Status resetForCalibration(const CalibrationCellConditions& conditions);
+  /// The calibration cell's setup and truth; kUnsupported when the cell is not one.
+  virtual Result<CalibrationCellKnowledge> calibrationCell();
+  /// Replaces the cell by a fresh tracking cell at rest; nothing changes on an error.
+  virtual Status resetForTracking(const TrackingCellConditions& conditions);
+  /// The tracking cell's job, reference parameters and true seam; kUnsupported when it is not one.
+  virtual Result<TrackingCellKnowledge> trackingCell();
+  /// Where the laser's focal point really was, every cycle it fired since the cell was made.
+  virtual Result<std::vector<FocalSample>> trueFocalPoints();
 };
 
 /// A ServedCell over implementations that live elsewhere (any may be nullptr), without the

@@ -50,6 +50,8 @@ struct EmulatedCalibrationCellConfig {
   std::uint64_t seed = 1;
   /// The sensor's noise and quantisation (table 3.1) on; false: ideal profiles.
   bool sensor_noise = true;
+  /// The clock's time_scale (EmulatedCellConfig::time_scale): 0 simulated, 1 real time.
+  double time_scale = 0.0;
 
   Status validate() const noexcept;
 };
