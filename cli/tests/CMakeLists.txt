@@ -12,7 +12,7 @@ add_dependencies(rlw_tool_tests rlw)
 # links them). Run as plain tests the remote ones have no server, and the emulator's would run the
 # suite once more: both run here through `rlw conformance`, as a vendor runs them, and nowhere else:
 # every profile once in process (emulator_certificate.hpp, read by every Conformance.* test) and
-# every profile once over the wire (Serve.TheWholeSuite…, compared with it). Those tests
+# every profile once over the wire, beside it (Serve.TheWholeSuite…, compared with it). Those tests
 # share the one in-process run, so they run in one process of their own, not split by the shards.
 set(RLW_TOOL_CONFORMANCE_TESTS Conformance.*:Serve.TheWholeSuite*)
 rlw_add_gtest(NAME rlw_tool_tests TARGET rlw_tool_tests SHARDS 2 COST 80 TIMEOUT 900

@@ -1,17 +1,23 @@
 // emulator_certificate.hpp — the one in-process conformance run of the tool's tests: every
 // profile against the emulator, `rlw conformance --robot emulator --sensor emulator --json F
 // --junit F --html F`, made the first time a test of this process asks for it and kept for the
-// others. Conformance.* read its certificate, summary, JUnit XML and HTML report; Serve.* compare a
-// served cell's figures with it. ctest runs those tests in one process of their own
-// (cli/tests/CMakeLists.txt, rlw_tool_conformance_tests), so that the suites run once in process per
-// build; a test that lands in another process still gets a whole run, made there.
+// others; and beside it, at the same time, the same profiles over the wire: `rlw serve --cell
+// emulator --time lockstep` and `rlw conformance --robot tcp://… --sensor tcp://…`, each a process
+// of its own (the served run's client and server take turns, so the in-process run has a core to
+// itself meanwhile). Conformance.* read the in-process certificate, summary, JUnit XML and HTML
+// report; Serve.TheWholeSuite… compares the served cell's figures with it. ctest runs those tests
+// in one process of their own (cli/tests/CMakeLists.txt, rlw_tool_conformance_tests), so that the
+// suites run once in process and once over the wire per build; a test that lands in another
+// process still gets both runs, made there.
 #pragma once
 
 #include <unistd.h>
 
 #include <cstdio>
+#include <memory>
 #include <string>
 
+#include "rlw_process.hpp"
 #include "run_rlw.hpp"
 
 namespace rlw::cli::test {
@@ -24,8 +30,22 @@ struct EmulatorCertificate {
   google::protobuf::Struct certificate;
 };
 
-inline const EmulatorCertificate& emulatorCertificate() {
-  static const EmulatorCertificate run = [] {
+/// The served run: the server's and the client's outcomes.
+struct ServedCertificate {
+  bool serving = false;  ///< the server said where it listens
+  Outcome conformance;   ///< the `rlw conformance` against it: exit code, the certificate (stdout), the summary
+  google::protobuf::Struct certificate;
+  int server_exit = -1;  ///< after SIGTERM
+  std::string server_err;  ///< its log
+  std::string server_out;  ///< its summary
+};
+
+struct CertificateRuns {
+  EmulatorCertificate local;
+  ServedCertificate served;
+};
+
+inline EmulatorCertificate makeEmulatorCertificate() {
     EmulatorCertificate r;
     const std::string stem = testing::TempDir() + "rlw_emulator_certificate_" + std::to_string(::getpid());
     const std::string json = stem + ".json";
@@ -39,9 +59,36 @@ inline const EmulatorCertificate& emulatorCertificate() {
     for (const std::string& path : {json, junit, html}) std::remove(path.c_str());
     if (!r.json.empty()) r.certificate = parseJson(r.json);
     return r;
-  }();
-  return run;
 }
+
+inline const CertificateRuns& certificateRuns() {
+  static const CertificateRuns runs = [] {
+    CertificateRuns r;
+    ServeProcess server({"--cell", "emulator", "--time", "lockstep", "--robot-port", "0", "--sensor-port", "0"});
+    r.served.serving = server.waitUntilServing();
+    std::unique_ptr<RlwProcess> remote;
+    if (r.served.serving) {
+      remote = std::make_unique<RlwProcess>(
+          "conformance", std::vector<std::string>{"--robot", server.address(server.robot_port), "--sensor",
+                                                  server.address(server.sensor_port)});
+    }
+    r.local = makeEmulatorCertificate();
+    if (remote) {
+      r.served.conformance.code = remote->wait();
+      r.served.conformance.out = remote->out();
+      r.served.conformance.err = remote->err();
+      if (r.served.conformance.code == 0) r.served.certificate = parseJson(r.served.conformance.out);
+    }
+    r.served.server_exit = server.terminate();
+    r.served.server_err = server.err();
+    r.served.server_out = server.out();
+    return r;
+  }();
+  return runs;
+}
+
+inline const EmulatorCertificate& emulatorCertificate() { return certificateRuns().local; }
+inline const ServedCertificate& servedCertificate() { return certificateRuns().served; }
 
 /// The checks of a certificate of one profile.
 inline std::vector<google::protobuf::Struct> checksOfProfile(const google::protobuf::Struct& certificate,

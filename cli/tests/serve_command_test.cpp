@@ -1,6 +1,7 @@
 // serve_command_test.cpp — `rlw serve` as a separate process on free loopback ports, stopped by its
-// process id: the whole conformance suite passes against it from this process with the figures of
-// the cell in process (the one run of emulator_certificate.hpp), bit for bit (lockstep); SIGTERM
+// process id (rlw_process.hpp): the whole conformance suite passes against it, every profile, with
+// the figures of the cell in process (the two runs of emulator_certificate.hpp), bit for bit
+// (lockstep); SIGTERM
 // brings a moving robot to rest; the command line's refusals; `rlw conformance` with server
 // addresses (docs/protocol.md); a CS8 controller configuration making the served robot that
 // controller (docs/adapters.md).
@@ -18,115 +19,12 @@
 
 #include "rlw/remote/remote_robot.hpp"
 #include "emulator_certificate.hpp"
+#include "rlw_process.hpp"
 
 namespace rlw::cli::test {
 namespace {
 
 using namespace std::chrono_literals;
-
-// `rlw serve ...` in a child process, its standard error and output read by threads.
-class ServeProcess {
- public:
-  explicit ServeProcess(std::vector<std::string> args) {
-    int err[2], out[2];
-    if (::pipe(err) != 0 || ::pipe(out) != 0) return;
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      ::dup2(err[1], 2);
-      ::dup2(out[1], 1);
-      ::close(err[0]);
-      ::close(out[0]);
-      std::vector<char*> argv = {const_cast<char*>(RLW_TOOL_PATH), const_cast<char*>("serve")};
-      for (std::string& a : args) argv.push_back(a.data());
-      argv.push_back(nullptr);
-      ::execv(RLW_TOOL_PATH, argv.data());
-      ::_exit(127);
-    }
-    ::close(err[1]);
-    ::close(out[1]);
-    err_reader_ = std::thread([this, fd = err[0]] { drain(fd, err_); });
-    out_reader_ = std::thread([this, fd = out[0]] { drain(fd, out_); });
-  }
-  ~ServeProcess() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGKILL);
-      (void)wait();
-    }
-    if (err_reader_.joinable()) err_reader_.join();
-    if (out_reader_.joinable()) out_reader_.join();
-  }
-
-  /// Waits until the server says where it listens; false if it never does (within 60 s).
-  bool waitUntilServing() {
-    for (int i = 0; i < 6000; ++i) {
-      {
-        const std::lock_guard lock(mutex_);
-        const std::size_t at = err_.find("on robot port ");
-        const std::size_t sensor = err_.find(" and sensor port ");
-        const std::size_t end = sensor == std::string::npos ? std::string::npos : err_.find('\n', sensor);
-        if (at != std::string::npos && end != std::string::npos) {
-          robot_port = std::stoi(err_.substr(at + 14, sensor - at - 14));
-          sensor_port = std::stoi(err_.substr(sensor + 17, end - sensor - 17));
-          return true;
-        }
-      }
-      std::this_thread::sleep_for(10ms);
-    }
-    return false;
-  }
-  bool waitForErr(std::string_view words) {
-    for (int i = 0; i < 6000; ++i) {
-      if (err().find(words) != std::string::npos) return true;
-      std::this_thread::sleep_for(10ms);
-    }
-    return false;
-  }
-  /// Sends SIGTERM and returns the exit code.
-  int terminate() {
-    ::kill(pid_, SIGTERM);
-    return wait();
-  }
-  std::string err() {
-    const std::lock_guard lock(mutex_);
-    return err_;
-  }
-  std::string out() {
-    const std::lock_guard lock(mutex_);
-    return out_;
-  }
-  std::string address(int port) const { return "tcp://127.0.0.1:" + std::to_string(port); }
-
-  int robot_port = 0;
-  int sensor_port = 0;
-
- private:
-  int wait() {
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    exited_ = true;
-    if (err_reader_.joinable()) err_reader_.join();
-    if (out_reader_.joinable()) out_reader_.join();
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
-  void drain(int fd, std::string& into) {
-    char buffer[4096];
-    for (;;) {
-      const ssize_t n = ::read(fd, buffer, sizeof buffer);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) break;
-      const std::lock_guard lock(mutex_);
-      into.append(buffer, static_cast<std::size_t>(n));
-    }
-    ::close(fd);
-  }
-
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  std::mutex mutex_;
-  std::string err_, out_;
-  std::thread err_reader_, out_reader_;
-};
 
 // The checks of a certificate by id: their verdict and figures.
 std::map<std::string, google::protobuf::Struct> checksById(const google::protobuf::Struct& certificate) {
@@ -152,14 +50,14 @@ std::string inProcessId(std::string id) {
 bool isRx90Check(const std::string& id) { return id.ends_with("/rx90") || id.ends_with("rx90_with_emulator") ||
                                                  id.ends_with("/rx90_thesis_with_emulator"); }
 
+// The served run is made beside the in-process one (emulator_certificate.hpp).
 TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProcess) {
-  ServeProcess server({"--cell", "emulator", "--time", "lockstep", "--robot-port", "0", "--sensor-port", "0"});
-  ASSERT_TRUE(server.waitUntilServing()) << server.err();
-  const Outcome remote = runRlw({"conformance", "--robot", server.address(server.robot_port), "--sensor",
-                                 server.address(server.sensor_port)});
+  const ServedCertificate& served = servedCertificate();
+  ASSERT_TRUE(served.serving) << served.server_err;
+  const Outcome& remote = served.conformance;
   ASSERT_EQ(remote.code, 0) << remote.err;
   ASSERT_EQ(lines(remote.out).size(), 1U);  // the certificate, on standard output without --json
-  const google::protobuf::Struct remote_certificate = parseJson(remote.out);
+  const google::protobuf::Struct& remote_certificate = served.certificate;
   EXPECT_EQ(remote_certificate.fields().at("verdict").string_value(), "pass");
   EXPECT_EQ(number(remote_certificate.fields().at("not_verified")), 0.0);
   const auto& adapter = remote_certificate.fields().at("adapters").list_value().values(0).struct_value().fields();
@@ -205,13 +103,13 @@ TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProces
   }
   EXPECT_GT(figures, 150U);
 
-  EXPECT_EQ(server.terminate(), 0) << server.err();
-  const std::string err = server.err();
+  EXPECT_EQ(served.server_exit, 0) << served.server_err;
+  const std::string& err = served.server_err;
   EXPECT_NE(err.find("hello from 'rlw conformance', protocol 1.1"), std::string::npos);
   EXPECT_NE(err.find("owns the robot"), std::string::npos);
   EXPECT_NE(err.find("made a fresh cell"), std::string::npos);
   EXPECT_NE(err.find("stopping: bringing the robot to rest"), std::string::npos) << err.substr(err.size() - 500);
-  const google::protobuf::Struct summary = parseJson(server.out());
+  const google::protobuf::Struct summary = parseJson(served.server_out);
   EXPECT_GE(field(summary, "connections"), 50.0);  // a robot connection per check, a sensor one per cell check
   EXPECT_EQ(field(summary, "protocol_errors"), 0.0);
 }

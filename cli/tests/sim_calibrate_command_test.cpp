@@ -4,6 +4,8 @@
 // and not the combined result, the poses of --dump-poses solving AX = XB, the PNG files of
 // --save-images, a seed repeating; options that do not fit the procedure, bad values and
 // unwritable outputs as one-line errors with nothing written.
+#include <unistd.h>
+
 #include <sys/stat.h>
 
 #include <cstdio>
@@ -56,7 +58,8 @@ Pose poseOfMmDeg(const std::vector<double>& v) {
 }
 
 std::string scratchDir(const std::string& name) {
-  const std::string dir = testing::TempDir() + "rlw_calibrate_" + name;
+  // The process id in the name: another checkout's tests may run beside these on the same machine.
+  const std::string dir = testing::TempDir() + "rlw_calibrate_" + std::to_string(::getpid()) + "_" + name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
