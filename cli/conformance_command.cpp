@@ -63,7 +63,7 @@ constexpr OptionSpec kOptions[] = {
     OptionSpec::names("check",
                       "run only these checks, comma-separated (--list names them): a partial certificate, "
                       "which says so",
-                      32, conformance::findCheck),
+                      128, conformance::findCheck),
     OptionSpec::outputFile("junit", "also write JUnit XML to this file"),
     OptionSpec::outputFile("html", "also write a self-contained HTML report to this file"),
     OptionSpec::outputFile("json", "write the JSON certificate to this file instead of standard output"),

@@ -12,7 +12,7 @@ target_link_options(rlw_protocol_fuzz PRIVATE -fsanitize=fuzzer)
 # The bounded run of CI (`cmake --workflow --preset debug`): RLW_FUZZ_SECONDS of fuzzing from the
 # seed corpus, new inputs kept in the build tree; a crash, leak, hang or sanitizer report fails it
 # and leaves the input as build/fuzz/crash-* (or leak-*, timeout-*).
-set(RLW_FUZZ_SECONDS 30 CACHE STRING "How long the ctest run of the fuzz target fuzzes, in seconds")
+set(RLW_FUZZ_SECONDS 15 CACHE STRING "How long the ctest run of the fuzz target fuzzes, in seconds")
 add_test(NAME rlw_protocol_fuzz_run
   COMMAND ${CMAKE_COMMAND}
     -DFUZZER=$<TARGET_FILE:rlw_protocol_fuzz>

@@ -2,8 +2,8 @@
 // profile against the emulator, `rlw conformance --robot emulator --sensor emulator --json F
 // --junit F --html F`, made the first time a test of this process asks for it and kept for the
 // others; and beside it, at the same time, the same profiles over the wire: `rlw serve --cell
-// emulator --time lockstep` and `rlw conformance --robot tcp://… --sensor tcp://…`, each a process
-// of its own (the served run's client and server take turns, so the in-process run has a core to
+// emulator --time lockstep` and `rlw conformance --robot tcp://… --sensor tcp://… --check …` (all
+// but Cell.Calibration's Repeats checks: leftOffTheWire), each a process of its own (the served run's client and server take turns, so the in-process run has a core to
 // itself meanwhile). Conformance.* read the in-process certificate, summary, JUnit XML and HTML
 // report; Serve.TheWholeSuite… compares the served cell's figures with it. ctest runs those tests
 // in one process of their own (cli/tests/CMakeLists.txt, rlw_tool_conformance_tests), so that the
@@ -16,7 +16,10 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <string_view>
 
+#include "rlw/conformance/profile.hpp"
+#include "rlw/conformance/runner.hpp"
 #include "rlw_process.hpp"
 #include "run_rlw.hpp"
 
@@ -61,6 +64,27 @@ inline EmulatorCertificate makeEmulatorCertificate() {
     return r;
 }
 
+/// What the served run leaves off: Cell.Calibration's Repeats checks, the same three procedures on
+/// ten seeds each — 30 of the profile's 36 runs, and over the wire most of its time (93 s against
+/// 29 s in process in the sanitizer build, where CI runs these tests). Their way over the wire is
+/// that of the procedures' own checks, which the served run has.
+inline bool leftOffTheWire(std::string_view profile, std::string_view check) {
+  return profile == "Cell.Calibration" && check.ends_with("Repeats");
+}
+
+/// Every check of every profile but those, for `--check`.
+inline std::string servedChecks() {
+  std::string out;
+  for (const conformance::Profile& p : conformance::profiles()) {
+    for (const std::string& c : conformance::registeredChecks(p)) {
+      if (leftOffTheWire(p.name, c)) continue;
+      if (!out.empty()) out += ",";
+      out += c;
+    }
+  }
+  return out;
+}
+
 inline const CertificateRuns& certificateRuns() {
   static const CertificateRuns runs = [] {
     CertificateRuns r;
@@ -70,7 +94,7 @@ inline const CertificateRuns& certificateRuns() {
     if (r.served.serving) {
       remote = std::make_unique<RlwProcess>(
           "conformance", std::vector<std::string>{"--robot", server.address(server.robot_port), "--sensor",
-                                                  server.address(server.sensor_port)});
+                                                  server.address(server.sensor_port), "--check", servedChecks()});
     }
     r.local = makeEmulatorCertificate();
     if (remote) {

@@ -69,10 +69,13 @@ TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProces
   ASSERT_EQ(local.outcome.code, 0) << local.outcome.err;
   const std::map<std::string, google::protobuf::Struct> in_process = checksById(local.certificate);
   const std::map<std::string, google::protobuf::Struct> over_the_wire = checksById(remote_certificate);
-  // Every check of every profile, once for the RX90.
+  // Every check of every profile, once for the RX90, but Cell.Calibration's Repeats (leftOffTheWire).
   std::size_t rx90_checks = 0;
-  for (const auto& [id, check] : in_process) rx90_checks += isRx90Check(id);
-  ASSERT_GE(rx90_checks, 33U);
+  for (const auto& [id, check] : in_process) {
+    rx90_checks += isRx90Check(id) && !leftOffTheWire(check.fields().at("profile").string_value(),
+                                                      check.fields().at("name").string_value());
+  }
+  ASSERT_GE(rx90_checks, 30U);
   ASSERT_EQ(over_the_wire.size(), rx90_checks);
   std::size_t figures = 0;
   std::map<std::string, std::size_t> figures_of_profile;
