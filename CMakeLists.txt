@@ -82,6 +82,16 @@ if(RLW_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# The test binaries compiled at -O0 (rlw_test_options) link the libraries they test ahead of their
+# own objects, so that the libraries keep their optimised inline code (cmake/RlwTests.cmake,
+# rlw_link_libraries_first). Here, once every test binary and library is defined.
+if(RLW_BUILD_TESTS AND RLW_UNIT_TESTS)
+  rlw_link_libraries_first(rlw_sdk_tests rlw_sdk)
+  rlw_link_libraries_first(rlw_emulator_tests rlw_emulator rlw_staubli_cs8 rlw_falldorf rlw_sdk)
+  rlw_link_libraries_first(rlw_conformance_tests rlw_emulator rlw_falldorf rlw_sdk)
+  rlw_link_libraries_first(rlw_tool_tests rlw_cli rlw_emulator rlw_remote rlw_staubli_cs8 rlw_falldorf rlw_sdk)
+endif()
+
 # The installed SDK: headers, libraries, the rlw tool, the schemas and the CMake package
 # (find_package(rlw CONFIG)), and the Debian package rlw-dev (docs/integrator-guide.md).
 include(cmake/RlwInstall.cmake)

@@ -38,3 +38,32 @@ function(rlw_add_gtest)
       ENVIRONMENT "GTEST_TOTAL_SHARDS=${arg_SHARDS};GTEST_SHARD_INDEX=${i}")
   endforeach()
 endfunction()
+
+# rlw_link_libraries_first — links the given static libraries whole, ahead of the test binary's own
+# objects, so that the linker keeps the libraries' copies of the inline functions and templates
+# both sides instantiate (Eigen's, the SDK's headers).
+#
+#   rlw_link_libraries_first(<test-executable> <static-library>...)
+#
+# Why: the test binaries' own code is compiled at -O0 (rlw_test_options), the libraries at their
+# build type's optimisation. An inline function or template used by both is emitted by both, and
+# the linker keeps the first copy it meets — the test objects', which come before the libraries on
+# the link line. The libraries' code then called unoptimised copies of what it had not inlined
+# (JointSample's constructor, Eigen's 6-vector arithmetic): rlw_emulator_tests ran 63 s instead of
+# 28 s under the sanitizers (docs/performance.md, "CI time"). Only libraries that are not already
+# linked whole (the conformance archives are) may be named: an archive linked whole twice defines
+# its symbols twice.
+function(rlw_link_libraries_first target)
+  if(NOT TARGET ${target})
+    message(FATAL_ERROR "rlw_link_libraries_first: '${target}' is not a target")
+  endif()
+  set(files "")
+  foreach(library IN LISTS ARGN)
+    get_target_property(type ${library} TYPE)
+    if(NOT type STREQUAL "STATIC_LIBRARY")
+      message(FATAL_ERROR "rlw_link_libraries_first: '${library}' is not a static library (${type})")
+    endif()
+    list(APPEND files "$<TARGET_FILE:${library}>")
+  endforeach()
+  target_link_options(${target} PRIVATE "LINKER:--whole-archive" ${files} "LINKER:--no-whole-archive")
+endfunction()
