@@ -7,6 +7,9 @@ target_compile_options(rlw_compile_options INTERFACE
   -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
   -Wconversion -Wsign-conversion -Wnull-dereference -Wdouble-promotion -Wformat=2
   -Wimplicit-fallthrough)
+# fmt's formatting engine from libfmt, not instantiated in every translation unit that formats an
+# error (cmake/rlw_fmt_extern.hpp; docs/performance.md, "CI time").
+target_compile_options(rlw_compile_options INTERFACE "SHELL:-include ${CMAKE_CURRENT_LIST_DIR}/rlw_fmt_extern.hpp")
 
 if(RLW_SANITIZE)
   target_compile_options(rlw_compile_options INTERFACE

@@ -8,7 +8,9 @@ file(GLOB_RECURSE RLW_SDK_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 list(FILTER RLW_SDK_SOURCES EXCLUDE REGEX "/src/remote/")
 list(FILTER RLW_SDK_HEADERS EXCLUDE REGEX "/include/rlw/remote/")
 
-add_library(rlw_sdk ${RLW_SDK_SOURCES} ${RLW_SDK_HEADERS})
+add_library(rlw_sdk ${RLW_SDK_SOURCES} ${RLW_SDK_HEADERS}
+  ${PROJECT_SOURCE_DIR}/cmake/rlw_fmt_extern.cpp)  # fmt's engine, once (cmake/rlw_fmt_extern.hpp)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/cmake/rlw_fmt_extern.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_library(rlw::sdk ALIAS rlw_sdk)
 target_include_directories(rlw_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
