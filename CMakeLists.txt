@@ -87,6 +87,7 @@ endif()
 # rlw_link_libraries_first). Here, once every test binary and library is defined.
 if(RLW_BUILD_TESTS AND RLW_UNIT_TESTS)
   rlw_link_libraries_first(rlw_sdk_tests rlw_sdk)
+  rlw_link_libraries_first(rlw_remote_tests rlw_remote rlw_emulator rlw_falldorf rlw_sdk)
   rlw_link_libraries_first(rlw_emulator_tests rlw_emulator rlw_staubli_cs8 rlw_falldorf rlw_sdk)
   rlw_link_libraries_first(rlw_conformance_tests rlw_emulator rlw_falldorf rlw_sdk)
   rlw_link_libraries_first(rlw_tool_tests rlw_cli rlw_emulator rlw_remote rlw_staubli_cs8 rlw_falldorf rlw_sdk)

@@ -16,5 +16,5 @@ file(GLOB RLW_REMOTE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_executable(rlw_remote_tests ${RLW_REMOTE_TEST_SOURCES} support/allocation_counter.cpp)
 target_include_directories(rlw_remote_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src/remote ${CMAKE_CURRENT_SOURCE_DIR}/remote)
 target_link_libraries(rlw_remote_tests PRIVATE rlw::remote rlw::emulator rlw_protocol_proto OpenSSL::SSL OpenSSL::Crypto
-                      GTest::gtest GTest::gtest_main rlw_compile_options)
+                      GTest::gtest GTest::gtest_main rlw_test_options)
 rlw_add_gtest(NAME rlw_remote_tests TARGET rlw_remote_tests COST 8)
