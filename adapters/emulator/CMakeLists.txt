@@ -23,5 +23,5 @@ if(RLW_BUILD_TESTS AND RLW_UNIT_TESTS)
   target_include_directories(rlw_emulator_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/tests/support)
   target_link_libraries(rlw_emulator_tests PRIVATE rlw::emulator GTest::gtest GTest::gtest_main
     rlw_test_options)
-  rlw_add_gtest(NAME rlw_emulator_tests TARGET rlw_emulator_tests COST 50)
+  rlw_add_gtest(NAME rlw_emulator_tests TARGET rlw_emulator_tests COST 70)
 endif()

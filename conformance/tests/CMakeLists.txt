@@ -10,4 +10,4 @@ target_link_libraries(rlw_conformance_tests PRIVATE rlw::conformance rlw::confor
 # runner's tests run the profiles they need through runConformance, in a child of their own.
 # HtmlReportInBrowser opens the HTML report in headless Chromium (a process of its own, whichever
 # build: CI runs the unit tests in the sanitizer build).
-rlw_add_gtest(NAME rlw_conformance_tests TARGET rlw_conformance_tests COST 40 FILTER -emulator/*)
+rlw_add_gtest(NAME rlw_conformance_tests TARGET rlw_conformance_tests COST 35 FILTER -emulator/*)
