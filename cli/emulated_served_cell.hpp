@@ -4,29 +4,57 @@
 // — a fresh cell under the conditions a conformance check asks for (a sync cell with the sensor's
 // delay and loss, a calibration cell, a tracking cell), the emergency-stop button, the truth, the
 // seam to start the sine experiment on, what the host of a calibration or tracking cell knows.
+//
+// Whole, or one half of a cell split over two processes (docs/emulator.md, "A cell in two
+// processes"): the robot's half (`--robot-only`: the controller runtime, the laser, the camera, the
+// clock) sends its triggers as datagrams and its world to the sensor PC's half and forwards to it
+// every fresh cell and the sensor's truth; the sensor PC's half (`--sensor-only`: the sensor PC's
+// runtime) follows that world. Both halves make every cell from the same factories, so a split cell
+// gives the figures of the whole one.
 #pragma once
 
 #include <memory>
 
+#include "rlw/controller/i_trigger_input.hpp"
+#include "rlw/controller/i_trigger_output.hpp"
 #include "rlw/emulator/emulated_cell.hpp"
 #include "rlw/emulator/emulated_test_cell.hpp"
+#include "rlw/emulator/i_world_link.hpp"
+#include "rlw/remote/remote_cell_control.hpp"
 #include "rlw/remote/served_cell.hpp"
 
 namespace rlw::cli {
 
 class EmulatedServedCell final : public remote::ServedCell {
  public:
-  /// Cells made from `config` (its time_scale: 0 for lockstep, 1 for realtime; its robot is the arm
-  /// of the calibration and tracking cells too). The config's errors.
-  static Result<std::unique_ptr<EmulatedServedCell>> create(const EmulatedCellConfig& config);
+  /// What this process serves of the cell.
+  enum class Half { kWhole, kRobot, kSensorPc };
+  /// A half's links to the other half; they must outlive the served cell.
+  struct Links {
+    ITriggerOutput* trigger_output = nullptr;        ///< kRobot: the trigger datagrams to the sensor PC
+    remote::RemoteCellControl* sensor_pc = nullptr;  ///< kRobot: the sensor PC's half's world port
+    ITriggerInput* trigger_input = nullptr;          ///< kSensorPc: the socket the triggers arrive on
+  };
+
+  /// Cells made from `config` (its time_scale: 0 for lockstep, 1 for realtime — 0 for the sensor
+  /// PC's half, which keeps the robot's time; its robot is the arm of the calibration and tracking
+  /// cells too). The config's errors; kInvalidArgument for a half without its links. The robot's
+  /// half first makes the sensor PC's half a fresh cell and checks that it is the same cell (the
+  /// other half's errors, kInvalidArgument naming both cells when they differ).
+  static Result<std::unique_ptr<EmulatedServedCell>> create(const EmulatedCellConfig& config, Half half,
+                                                            const Links& links);
+  /// The whole cell.
+  static Result<std::unique_ptr<EmulatedServedCell>> create(const EmulatedCellConfig& config) {
+    return create(config, Half::kWhole, Links());
+  }
 
   std::string name() const override { return "emulator"; }
-  IRobot* robot() override { return &cell_.cell().robot(); }
-  ILaser* laser() override { return &cell_.cell().laser(); }
-  IClock* clock() override { return &cell_.cell(); }
+  IRobot* robot() override { return half_ == Half::kSensorPc ? nullptr : &cell_.cell().robot(); }
+  ILaser* laser() override { return half_ == Half::kSensorPc ? nullptr : &cell_.cell().laser(); }
+  IClock* clock() override { return half_ == Half::kSensorPc ? nullptr : &cell_.cell(); }
   /// The coaxial camera of a calibration cell; none otherwise.
   ICamera* camera() override;
-  ISensor* sensor() override { return &cell_.cell().sensor(); }
+  ISensor* sensor() override { return half_ == Half::kRobot ? nullptr : &cell_.cell().sensor(); }
 
   bool offersCellControl() const override { return true; }
   /// A fresh cell from the config with the setup's delay (through the sensor's fixed latency) and
@@ -44,14 +72,35 @@ class EmulatedServedCell final : public remote::ServedCell {
   Status resetForTracking(const TrackingCellConditions& conditions) override;
   Result<remote::TrackingCellKnowledge> trackingCell() override;
   Result<std::vector<FocalSample>> trueFocalPoints() override;
+  /// The sensor PC's half: EmulatedCell::followWorld.
+  Result<Nanoseconds> followWorld(const remote::WorldStep& step) override;
 
   EmulatedCell& cell() noexcept { return cell_.cell(); }
 
  private:
-  EmulatedServedCell(const EmulatedCellConfig& config, EmulatedTestCell cell)
-      : config_(config), cell_(std::move(cell)) {}
+  /// The robot's half's world link: the sensor PC's half's world port.
+  class WorldLink final : public IWorldLink {
+   public:
+    explicit WorldLink(remote::RemoteCellControl* sensor_pc) : sensor_pc_(sensor_pc) {}
+    Status follow(const remote::WorldStep& step) override;
+
+   private:
+    remote::RemoteCellControl* sensor_pc_;
+  };
+
+  EmulatedServedCell(const EmulatedCellConfig& config, Half half, const Links& links, EmulatedTestCell cell)
+      : config_(config), half_(half), links_(links), world_(links.sensor_pc), cell_(std::move(cell)) {}
+  /// Links a fresh cell to the other half (a no-op for the whole cell); the sensor PC's half's errors.
+  Status split(EmulatedTestCell& fresh);
+  /// Makes `fresh` the cell: the robot's half after the sensor PC's half has made the same one by
+  /// `forward` (nothing changes when it cannot).
+  template <typename Forward>
+  Status adopt(Result<EmulatedTestCell> fresh, Forward forward);
 
   EmulatedCellConfig config_;
+  Half half_;
+  Links links_;
+  WorldLink world_;
   EmulatedTestCell cell_;
 };
 

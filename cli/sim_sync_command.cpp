@@ -9,6 +9,7 @@
 #include "json_writer.hpp"
 #include "rlw/conformance/sync_run.hpp"
 #include "sync_cell.hpp"
+#include "trigger_link_output.hpp"
 
 namespace rlw::cli {
 namespace sim_sync_command {
@@ -37,50 +38,13 @@ constexpr OptionSpec kOptions[] = {
     OptionSpec::flag("json", "JSON output (the only form; accepted for scripts)"),
 };
 
-void writeSpread(JsonWriter& w, std::string_view name, const TriggerRouteCounters::Spread& s) {
-  w.key(name).beginObject();
-  w.key("mean_ms").value(s.mean_ns / 1e6);
-  w.key("sd_ms").value(s.sd_ns / 1e6);
-  w.key("min_ms").value(outputMs(s.min_ns));
-  w.key("max_ms").value(outputMs(s.max_ns));
-  w.endObject();
-}
-
 // The delay the images really had, t_S − t_T over the cell's images of the run: its mean, spread
 // and peak-to-peak (ms), and what the triggers met on a routed link.
 void writeRealised(JsonWriter& w, const SyncCell& cell, const SyncCellOptions& options) {
-  double sum = 0.0;
-  double sum_sq = 0.0;
-  double lo = 0.0;
-  double hi = 0.0;
-  std::size_t n = 0;
-  for (const AcquisitionTruth& a : cell.cell->acquisitions()) {
-    const double d = outputMs(a.t_acquisition_ns - a.t_trigger_ns);
-    lo = n == 0 ? d : std::min(lo, d);
-    hi = n == 0 ? d : std::max(hi, d);
-    sum += d;
-    sum_sq += d * d;
-    ++n;
-  }
-  const double mean = n == 0 ? 0.0 : sum / static_cast<double>(n);
   w.key("time").value(options.realtime ? "realtime" : "lockstep");
   w.key("trigger_path").value(options.trigger_udp ? "udp" : "cell");
-  w.key("images").value(static_cast<std::uint64_t>(n));
-  w.key("realised_delay_ms").value(mean);
-  w.key("realised_delay_sd_ms").value(n == 0 ? 0.0 : std::sqrt(std::max(0.0, sum_sq / static_cast<double>(n) - mean * mean)));
-  w.key("realised_jitter_ms").value(hi - lo);
-  if (!options.trigger_udp) return;
-  const TriggerRouteCounters c = cell.cell->triggerRouteCounters();
-  w.key("trigger_link").beginObject();
-  w.key("sent").value(c.sent);
-  w.key("received").value(c.received);
-  w.key("missing").value(c.missing);
-  if (options.realtime) {
-    writeSpread(w, "latency", c.latency);
-    writeSpread(w, "cycle_lateness", c.cycle_lateness);
-    writeSpread(w, "link", c.link);
-  }
-  w.endObject();
+  writeRealisedDelay(w, cell.cell->acquisitions());
+  if (options.trigger_udp) writeTriggerLink(w, cell.cell->triggerRouteCounters(), options.realtime);
 }
 
 int run(const Arguments& args, Io& io) {

@@ -5,7 +5,9 @@
 // emulator --time lockstep` and `rlw conformance --robot tcp://… --sensor tcp://… --check …` (all
 // but Cell.Calibration's Repeats checks: leftOffTheWire), each a process of its own (the served run's client and server take turns, so the in-process run has a core to
 // itself meanwhile). Conformance.* read the in-process certificate, summary, JUnit XML and HTML
-// report; Serve.TheWholeSuite… compares the served cell's figures with it. ctest runs those tests
+// report; Serve.TheWholeSuite… compares the served cell's figures with it. And a third run beside
+// them: the cell in two processes (`rlw serve --sensor-only`, `rlw serve --robot-only` driving it,
+// the trigger a UDP datagram between them) and `rlw conformance` against both halves; Serve.TheWholeSuite…InTwoProcesses compares its figures likewise. ctest runs those tests
 // in one process of their own (cli/tests/CMakeLists.txt, rlw_tool_conformance_tests), so that the
 // suites run once in process and once over the wire per build; a test that lands in another
 // process still gets both runs, made there.
@@ -45,7 +47,13 @@ struct ServedCertificate {
 
 struct CertificateRuns {
   EmulatorCertificate local;
-  ServedCertificate served;
+  ServedCertificate served;  ///< the cell served whole: `rlw serve --cell emulator`
+  /// The cell in two processes: `--sensor-only` and `--robot-only` (its server_* are the robot's
+  /// half's; the sensor PC's half's below).
+  ServedCertificate split;
+  int sensor_pc_exit = -1;
+  std::string sensor_pc_err;
+  std::string sensor_pc_out;
 };
 
 inline EmulatorCertificate makeEmulatorCertificate() {
@@ -85,27 +93,58 @@ inline std::string servedChecks() {
   return out;
 }
 
+/// `rlw conformance` against a served cell's robot and sensor ports, with every check but those
+/// left off the wire.
+inline std::unique_ptr<RlwProcess> servedConformance(int robot_port, int sensor_port) {
+  const auto address = [](int port) { return "tcp://127.0.0.1:" + std::to_string(port); };
+  return std::make_unique<RlwProcess>("conformance",
+                                      std::vector<std::string>{"--robot", address(robot_port), "--sensor",
+                                                               address(sensor_port), "--check", servedChecks()});
+}
+
+inline void collect(RlwProcess* conformance, ServeProcess& server, ServedCertificate& into) {
+  if (conformance != nullptr) {
+    into.conformance.code = conformance->wait();
+    into.conformance.out = conformance->out();
+    into.conformance.err = conformance->err();
+    if (into.conformance.code == 0) into.certificate = parseJson(into.conformance.out);
+  }
+  into.server_exit = server.terminate();
+  into.server_err = server.err();
+  into.server_out = server.out();
+}
+
 inline const CertificateRuns& certificateRuns() {
   static const CertificateRuns runs = [] {
     CertificateRuns r;
     ServeProcess server({"--cell", "emulator", "--time", "lockstep", "--robot-port", "0", "--sensor-port", "0"});
     r.served.serving = server.waitUntilServing();
     std::unique_ptr<RlwProcess> remote;
-    if (r.served.serving) {
-      remote = std::make_unique<RlwProcess>(
-          "conformance", std::vector<std::string>{"--robot", server.address(server.robot_port), "--sensor",
-                                                  server.address(server.sensor_port), "--check", servedChecks()});
+    if (r.served.serving) remote = servedConformance(server.robot_port, server.sensor_port);
+
+    // The cell in two processes: the sensor PC's half first, then the robot's half driving it.
+    ServeProcess sensor_pc({"--cell", "emulator", "--sensor-only", "--time", "lockstep", "--sensor-port", "0",
+                            "--world-port", "0", "--trigger-port", "0"});
+    const int sensor_port = sensor_pc.servingPort("on sensor port ");
+    const int world_port = sensor_pc.servingPort("world port ");
+    const int trigger_port = sensor_pc.servingPort("trigger port ");
+    std::unique_ptr<ServeProcess> robot;
+    std::unique_ptr<RlwProcess> split;
+    if (sensor_port > 0 && world_port > 0 && trigger_port > 0) {
+      robot = std::make_unique<ServeProcess>(std::vector<std::string>{
+          "--cell", "emulator", "--robot-only", "--time", "lockstep", "--robot-port", "0", "--world",
+          "tcp://127.0.0.1:" + std::to_string(world_port), "--trigger-udp", "127.0.0.1:" + std::to_string(trigger_port)});
+      const int robot_port = robot->servingPort("on robot port ");
+      r.split.serving = robot_port > 0;
+      if (r.split.serving) split = servedConformance(robot_port, sensor_port);
     }
+
     r.local = makeEmulatorCertificate();
-    if (remote) {
-      r.served.conformance.code = remote->wait();
-      r.served.conformance.out = remote->out();
-      r.served.conformance.err = remote->err();
-      if (r.served.conformance.code == 0) r.served.certificate = parseJson(r.served.conformance.out);
-    }
-    r.served.server_exit = server.terminate();
-    r.served.server_err = server.err();
-    r.served.server_out = server.out();
+    collect(remote.get(), server, r.served);
+    if (robot) collect(split.get(), *robot, r.split);
+    r.sensor_pc_exit = sensor_pc.terminate();
+    r.sensor_pc_err = sensor_pc.err();
+    r.sensor_pc_out = sensor_pc.out();
     return r;
   }();
   return runs;
@@ -113,6 +152,7 @@ inline const CertificateRuns& certificateRuns() {
 
 inline const EmulatorCertificate& emulatorCertificate() { return certificateRuns().local; }
 inline const ServedCertificate& servedCertificate() { return certificateRuns().served; }
+inline const ServedCertificate& splitCertificate() { return certificateRuns().split; }
 
 /// The checks of a certificate of one profile.
 inline std::vector<google::protobuf::Struct> checksOfProfile(const google::protobuf::Struct& certificate,

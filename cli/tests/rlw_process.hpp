@@ -11,6 +11,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <mutex>
 #include <string>
 #include <string_view>
@@ -70,6 +71,17 @@ class RlwProcess {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     return false;
+  }
+  /// Waits until the server says it is serving (`rlw serve: serving …`) and returns the number after
+  /// `words` on that line ("world port "); 0 if it never says so.
+  int servingPort(std::string_view words) {
+    if (!waitForErr("rlw serve: serving")) return 0;
+    const std::string log = err();
+    const std::size_t line = log.find("rlw serve: serving");
+    const std::size_t end = log.find('\n', line);
+    const std::size_t at = log.find(words, line);
+    if (at == std::string::npos || at > end) return 0;
+    return std::atoi(log.c_str() + at + words.size());
   }
   bool waitForErr(std::string_view words) {
     for (int i = 0; i < 6000; ++i) {

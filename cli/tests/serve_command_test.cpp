@@ -51,22 +51,19 @@ bool isRx90Check(const std::string& id) { return id.ends_with("/rx90") || id.end
                                                  id.ends_with("/rx90_thesis_with_emulator"); }
 
 // The served run is made beside the in-process one (emulator_certificate.hpp).
-TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProcess) {
-  const ServedCertificate& served = servedCertificate();
-  ASSERT_TRUE(served.serving) << served.server_err;
+// A served run passed every check it ran, each with the verdict and every figure of the same check
+// in process, to the last bit; the number of figures compared by profile.
+std::map<std::string, std::size_t> expectTheFiguresOfTheCellInProcess(const ServedCertificate& served) {
+  std::map<std::string, std::size_t> figures_of_profile;
   const Outcome& remote = served.conformance;
-  ASSERT_EQ(remote.code, 0) << remote.err;
-  ASSERT_EQ(lines(remote.out).size(), 1U);  // the certificate, on standard output without --json
+  EXPECT_EQ(remote.code, 0) << remote.err;
+  if (remote.code != 0) return figures_of_profile;
+  EXPECT_EQ(lines(remote.out).size(), 1U);  // the certificate, on standard output without --json
   const google::protobuf::Struct& remote_certificate = served.certificate;
   EXPECT_EQ(remote_certificate.fields().at("verdict").string_value(), "pass");
   EXPECT_EQ(number(remote_certificate.fields().at("not_verified")), 0.0);
-  const auto& adapter = remote_certificate.fields().at("adapters").list_value().values(0).struct_value().fields();
-  EXPECT_EQ(adapter.at("name").string_value(), "remote");
-  EXPECT_EQ(adapter.at("reported_name").string_value(), "emulator");
-  EXPECT_NE(remote.err.find("PASS remote/RobotMotion.EmergencyStopDecelerates/served"), std::string::npos) << remote.err;
-
   const EmulatorCertificate& local = emulatorCertificate();
-  ASSERT_EQ(local.outcome.code, 0) << local.outcome.err;
+  EXPECT_EQ(local.outcome.code, 0) << local.outcome.err;
   const std::map<std::string, google::protobuf::Struct> in_process = checksById(local.certificate);
   const std::map<std::string, google::protobuf::Struct> over_the_wire = checksById(remote_certificate);
   // Every check of every profile, once for the RX90, but Cell.Calibration's Repeats (leftOffTheWire).
@@ -75,46 +72,114 @@ TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProces
     rx90_checks += isRx90Check(id) && !leftOffTheWire(check.fields().at("profile").string_value(),
                                                       check.fields().at("name").string_value());
   }
-  ASSERT_GE(rx90_checks, 30U);
-  ASSERT_EQ(over_the_wire.size(), rx90_checks);
-  std::size_t figures = 0;
-  std::map<std::string, std::size_t> figures_of_profile;
+  EXPECT_GE(rx90_checks, 30U);
+  EXPECT_EQ(over_the_wire.size(), rx90_checks);
   for (const auto& [id, check] : over_the_wire) {
     const auto local_check = in_process.find(inProcessId(id));
-    ASSERT_NE(local_check, in_process.end()) << id;
+    EXPECT_NE(local_check, in_process.end()) << id;
+    if (local_check == in_process.end()) continue;
     const auto& a = check.fields();
     const auto& b = local_check->second.fields();
     EXPECT_EQ(a.at("verdict").string_value(), b.at("verdict").string_value()) << id;
     const auto& fa = a.at("figures").list_value().values();
     const auto& fb = b.at("figures").list_value().values();
-    ASSERT_EQ(fa.size(), fb.size()) << id;
-    for (int i = 0; i < fa.size(); ++i) {
+    EXPECT_EQ(fa.size(), fb.size()) << id;
+    for (int i = 0; i < std::min(fa.size(), fb.size()); ++i) {
       const auto& x = fa[i].struct_value().fields();
       const auto& y = fb[i].struct_value().fields();
-      ASSERT_EQ(x.at("name").string_value(), y.at("name").string_value()) << id;
+      EXPECT_EQ(x.at("name").string_value(), y.at("name").string_value()) << id;
       // The certificate prints every double so that it reads back exactly: equal here is equal to
       // the last bit.
       EXPECT_EQ(number(x.at("value")), number(y.at("value"))) << id << " " << x.at("name").string_value();
       EXPECT_EQ(x.at("where").string_value(), y.at("where").string_value()) << id;
-      ++figures;
       ++figures_of_profile[a.at("profile").string_value()];
     }
   }
+  std::size_t figures = 0;
   for (const char* profile : {"Robot.Motion", "Cell.Sync", "Cell.Calibration", "Cell.Tracking"}) {
     EXPECT_GT(figures_of_profile[profile], 10U) << profile;
     std::printf("%s: %zu figures compared\n", profile, figures_of_profile[profile]);
+    figures += figures_of_profile[profile];
   }
   EXPECT_GT(figures, 150U);
+  return figures_of_profile;
+}
+
+TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProcess) {
+  const ServedCertificate& served = servedCertificate();
+  ASSERT_TRUE(served.serving) << served.server_err;
+  expectTheFiguresOfTheCellInProcess(served);
+  const Outcome& remote = served.conformance;
+  ASSERT_EQ(remote.code, 0) << remote.err;
+  const auto& adapter = served.certificate.fields().at("adapters").list_value().values(0).struct_value().fields();
+  EXPECT_EQ(adapter.at("name").string_value(), "remote");
+  EXPECT_EQ(adapter.at("reported_name").string_value(), "emulator");
+  EXPECT_NE(remote.err.find("PASS remote/RobotMotion.EmergencyStopDecelerates/served"), std::string::npos) << remote.err;
 
   EXPECT_EQ(served.server_exit, 0) << served.server_err;
   const std::string& err = served.server_err;
-  EXPECT_NE(err.find("hello from 'rlw conformance', protocol 1.1"), std::string::npos);
+  EXPECT_NE(err.find("hello from 'rlw conformance', protocol 1.2"), std::string::npos);
   EXPECT_NE(err.find("owns the robot"), std::string::npos);
   EXPECT_NE(err.find("made a fresh cell"), std::string::npos);
   EXPECT_NE(err.find("stopping: bringing the robot to rest"), std::string::npos) << err.substr(err.size() - 500);
   const google::protobuf::Struct summary = parseJson(served.server_out);
   EXPECT_GE(field(summary, "connections"), 50.0);  // a robot connection per check, a sensor one per cell check
   EXPECT_EQ(field(summary, "protocol_errors"), 0.0);
+}
+
+// The cell in two processes (docs/emulator.md, "A cell in two processes"): the robot
+// controller's half and the sensor PC's half, every trigger a UDP datagram between them, the world
+// a step per sleep of the robot's half; every profile passes against the two with the figures of
+// the cell in process, bit for bit, no trigger missing, and both halves stop cleanly.
+TEST(Serve, TheWholeSuitePassesAgainstTheCellInTwoProcessesWithTheFiguresOfTheCellInProcess) {
+  const CertificateRuns& runs = certificateRuns();
+  ASSERT_TRUE(runs.split.serving) << runs.split.server_err << runs.sensor_pc_err;
+  const std::map<std::string, std::size_t> figures = expectTheFiguresOfTheCellInProcess(runs.split);
+  // As many as the cell served whole gives: every check of every profile.
+  const std::map<std::string, std::size_t> whole = expectTheFiguresOfTheCellInProcess(runs.served);
+  EXPECT_EQ(figures, whole);
+
+  EXPECT_EQ(runs.split.server_exit, 0) << runs.split.server_err;
+  EXPECT_EQ(runs.sensor_pc_exit, 0) << runs.sensor_pc_err;
+  const google::protobuf::Struct robot = parseJson(runs.split.server_out);
+  const google::protobuf::Struct sensor_pc = parseJson(runs.sensor_pc_out);
+  EXPECT_EQ(robot.fields().at("half").string_value(), "robot");
+  EXPECT_EQ(sensor_pc.fields().at("half").string_value(), "sensor-pc");
+  EXPECT_EQ(field(robot, "world_steps_failed"), 0.0);
+  EXPECT_GT(field(robot, "triggers_sent"), 5000.0);
+  EXPECT_EQ(field(sensor_pc, "triggers_received"), field(robot, "triggers_sent"));
+  EXPECT_EQ(field(sensor_pc, "triggers_missing"), 0.0);
+  EXPECT_EQ(field(robot, "protocol_errors"), 0.0);
+  EXPECT_EQ(field(sensor_pc, "protocol_errors"), 0.0);
+  EXPECT_NE(runs.sensor_pc_err.find("hello from 'rlw serve --robot-only', protocol 1.2"), std::string::npos);
+  EXPECT_NE(runs.sensor_pc_err.find("made a fresh cell"), std::string::npos);
+}
+
+// The robot's half makes the sensor PC's half a fresh cell and checks it is the same cell: one of
+// another seed is refused naming both (a command-line mistake: exit 2), a sensor PC's half that is
+// not there is an error of the link (exit 1), and neither leaves a half serving.
+TEST(Serve, TheRobotsHalfRefusesASensorPcsHalfOfAnotherCell) {
+  ServeProcess sensor_pc({"--cell", "emulator", "--sensor-only", "--time", "lockstep", "--seed", "1", "--sensor-port",
+                          "0", "--world-port", "0", "--trigger-port", "0"});
+  const int world_port = sensor_pc.servingPort("world port ");
+  const int trigger_port = sensor_pc.servingPort("trigger port ");
+  ASSERT_GT(world_port, 0) << sensor_pc.err();
+  const std::vector<std::string> robot_half = {"serve", "--cell", "emulator", "--robot-only", "--time", "lockstep",
+                                               "--robot-port", "0", "--trigger-udp",
+                                               "127.0.0.1:" + std::to_string(trigger_port), "--world"};
+  std::vector<std::string> other_seed = robot_half;
+  other_seed.insert(other_seed.end(), {"tcp://127.0.0.1:" + std::to_string(world_port), "--seed", "2"});
+  const Outcome refused = runRlw(other_seed);
+  EXPECT_EQ(refused.code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("rx90 seed 2"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("rx90 seed 1"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("start both halves with the same --arm, --seed"), std::string::npos) << refused.err;
+  EXPECT_EQ(sensor_pc.terminate(), 0) << sensor_pc.err();
+  std::vector<std::string> gone = robot_half;
+  gone.push_back("tcp://127.0.0.1:" + std::to_string(world_port));
+  const Outcome nobody = runRlw(gone);
+  EXPECT_EQ(nobody.code, 1) << nobody.err;
+  EXPECT_NE(nobody.err.find("127.0.0.1:" + std::to_string(world_port)), std::string::npos) << nobody.err;
 }
 
 TEST(Serve, SigtermBringsAMovingRobotToRestBeforeTheServerStops) {
@@ -148,6 +213,20 @@ TEST(Serve, WrongCommandLinesAreUsageErrors) {
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--sensor-port", "20x"}).code, 2);
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--arm", "kr16"}).code, 2);
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--listen", "127.0.0.1:4000"}).code, 2);
+  // The cell in two processes: one half at a time, each with what it needs and nothing of the other's.
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--robot-only", "--sensor-only"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--robot-only"}).code, 2);  // no --world
+  const Outcome no_trigger = runRlw({"serve", "--cell", "emulator", "--robot-only", "--world", "tcp://127.0.0.1:1"});
+  EXPECT_EQ(no_trigger.code, 2);
+  EXPECT_NE(no_trigger.err.find("--trigger-udp HOST:PORT"), std::string::npos) << no_trigger.err;
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--world", "tcp://127.0.0.1:1"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--robot-only", "--world", "tcp://127.0.0.1:1", "--trigger-udp",
+                    "127.0.0.1:2", "--sensor-port", "0"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--sensor-only", "--robot-port", "0"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--world-port", "0"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--trigger-port", "0"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--sensor-only", "--sensor-port", "4100", "--world-port", "4100"}).code,
+            2);
   const Outcome heartbeat = runRlw({"serve", "--cell", "emulator", "--heartbeat-ms", "1"});
   EXPECT_EQ(heartbeat.code, 2);
   EXPECT_NE(heartbeat.err.find("[10, 600000] ms"), std::string::npos) << heartbeat.err;

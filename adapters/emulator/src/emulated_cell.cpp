@@ -8,6 +8,8 @@
 #include <thread>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "in_process_trigger_line.hpp"
 
 namespace rlw {
@@ -15,6 +17,22 @@ namespace {
 
 // IClock::sleepUntil refuses times further ahead than this (a likely unit mistake).
 constexpr Nanoseconds kLongestSleepNs = 3'600'000'000'000;
+
+// What a cell made from the config is, for the two halves of a split cell to compare: everything
+// the command line of `rlw serve` and a test cell's conditions can change (the rest is the code's).
+std::string keyOf(const EmulatedCellConfig& c) {
+  const EmulatedSensorTiming& t = c.sensor.timing;
+  const EmulatedSensorFaults& f = c.sensor.faults;
+  return fmt::format("{} seed {}, model {}/{}, cycle {} ns, {}+{} parts, sensor {} ms{}, faults {}/{}/{}/{}/{}",
+                     c.robot.name, c.seed, static_cast<int>(c.actual_model), c.actual_model_seed, c.motion.cycle_ns,
+                     c.seams.size(), c.solids.size(), t.fixed_latency_ms, c.sensor.ideal ? " ideal" : "",
+                     f.loss_fraction, f.late_fraction, f.reorder_fraction, f.outage_ms, f.outage_period_ms);
+}
+
+// The most triggers one cycle can send: the trigger rate's limit, and two more.
+std::size_t triggersPerCycle(const EmulatedCellConfig& c) {
+  return static_cast<std::size_t>(std::ceil(kMaxTriggerRateHz * nsToSeconds(c.motion.cycle_ns))) + 2;
+}
 
 }  // namespace
 
@@ -38,7 +56,8 @@ EmulatedCell::EmulatedCell(const EmulatedCellConfig& config, const SimulatedCloc
       clock_(clock),
       laser_(new EmulatedLaser(*this, config.door_closed, config.weld_record_capacity)),
       sensor_(new EmulatedSensor(*this, config, actual_)),
-      door_closed_(config.door_closed) {}
+      door_closed_(config.door_closed),
+      world_key_(keyOf(config)) {}
 
 EmulatedCell::~EmulatedCell() = default;
 
@@ -46,12 +65,22 @@ void EmulatedCell::catchUp() noexcept {
   for (std::uint64_t behind = clock_.cyclesBehind(); behind > 0; --behind) step();
 }
 
+void EmulatedCell::flushWorld() {
+  if (world_ == nullptr || world_step_.cycles.empty()) return;
+  const Status sent = world_->follow(world_step_);
+  world_step_.cycles.clear();
+  if (!sent.ok()) {
+    ++world_failures_;
+    world_error_ = sent.error().describe();
+  }
+}
+
 void EmulatedCell::step() noexcept {
   const Nanoseconds t_start_ns = clock_.now();
   const Nanoseconds t_end_ns = t_start_ns + clock_.cycleNs();
   const EmulatedJointPort& arm = robot_->jointPort();
   const EmulatedSensor::LinkState at_start{arm.linkJoints(), arm.linkVelocities()};
-  const Nanoseconds cycle_wall_ns = route_input_ != nullptr && clock_.timeScale() > 0.0 ? clock_.scaledWallNs() : 0;
+  const Nanoseconds cycle_wall_ns = route_input_ != nullptr && routeTimed() ? routeWallNs() : 0;
   robot_->step(t_end_ns);
   clock_.advance();
   // The controller's process outputs are wired to the laser controller.
@@ -61,11 +90,24 @@ void EmulatedCell::step() noexcept {
     laser_->record(t_end_ns, T_B_L.position(), -T_B_L.transformVector(Eigen::Vector3d::UnitZ()));
   }
   const EmulatedSensor::LinkState at_end{arm.linkJoints(), arm.linkVelocities()};
+  if (world_ != nullptr) {
+    // The robot's half: the sensor PC's half takes the images of the cycle (reserved: no allocation).
+    remote::WorldStep::Cycle& c = world_step_.cycles.emplace_back();
+    c.t0_ns = t_start_ns;
+    c.t1_ns = t_end_ns;
+    c.q0_rad = at_start.q_rad;
+    c.qd0_rad_s = at_start.qd_rad_s;
+    c.q1_rad = at_end.q_rad;
+    c.qd1_rad_s = at_end.qd_rad_s;
+    c.triggers_sent = static_cast<std::uint32_t>(robot_->cycleTriggers().size());
+    if (clock_.timeScale() > 0.0 || world_step_.cycles.size() >= kWorldBatchCycles) flushWorld();
+    return;
+  }
   if (route_input_ == nullptr) {
     sensor_->step(t_start_ns, t_end_ns, at_start, at_end, robot_->cycleTriggers(), {});
     return;
   }
-  receiveRouted(robot_->cycleTriggers().size(), cycle_wall_ns);
+  receiveRouted(robot_->cycleTriggers().size(), t_end_ns, cycle_wall_ns);
   // In lockstep the model times the datagram's way; following the wall clock, the reading does.
   const std::span<const Nanoseconds> arrivals =
       clock_.timeScale() > 0.0 ? std::span<const Nanoseconds>(routed_at_ns_) : std::span<const Nanoseconds>();
@@ -74,13 +116,87 @@ void EmulatedCell::step() noexcept {
 
 void EmulatedCell::routeTriggers(ITriggerOutput& output, ITriggerInput& input) {
   catchUp();
-  const std::size_t per_cycle =
-      static_cast<std::size_t>(std::ceil(kMaxTriggerRateHz * nsToSeconds(config_.motion.cycle_ns))) + 2;
   // Room for a cycle's triggers and as many stragglers of earlier cycles: no allocation in step().
-  routed_.reserve(2 * per_cycle);
-  routed_at_ns_.reserve(2 * per_cycle);
+  routed_.reserve(2 * triggersPerCycle(config_));
+  routed_at_ns_.reserve(2 * triggersPerCycle(config_));
   robot_->trigger_line_->routeThrough(&output);
   route_input_ = &input;
+}
+
+void EmulatedCell::sendWorldThrough(ITriggerOutput& output, IWorldLink& world) {
+  world_step_.cell_key = world_key_;
+  world_step_.time_scale = clock_.timeScale();
+  world_step_.wall_start_ns = clock_.wallStartNs();
+  world_step_.cycles.reserve(kWorldBatchCycles);
+  robot_->trigger_line_->routeThrough(&output);
+  world_ = &world;
+  // Following the wall clock, the cycles since the cell was made go to the sensor PC's half too.
+  catchUp();
+  flushWorld();
+}
+
+Status EmulatedCell::followWorldFrom(ITriggerInput& input) {
+  if (clock_.timeScale() != 0.0) {
+    return Error::format(ErrorKind::kRefused,
+                         "the sensor PC's half of a split cell keeps the robot's time: make it with time_scale 0, "
+                         "not {}",
+                         clock_.timeScale());
+  }
+  routed_.reserve(2 * triggersPerCycle(config_));
+  routed_at_ns_.reserve(2 * triggersPerCycle(config_));
+  while (input.receive()) {
+  }
+  route_input_ = &input;
+  follower_ = true;
+  return {};
+}
+
+Result<Nanoseconds> EmulatedCell::followWorld(const remote::WorldStep& step) {
+  if (!follower_) {
+    return Error(ErrorKind::kRefused, "this cell is not the sensor PC's half of a split cell: it steps on its own");
+  }
+  if (step.cell_key != world_key_) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "another cell: the robot's half is {}, this sensor PC's half {}",
+                         step.cell_key, world_key_);
+  }
+  const Nanoseconds cycle_ns = clock_.cycleNs();
+  const std::size_t per_cycle = triggersPerCycle(config_);
+  for (std::size_t i = 0; i < step.cycles.size(); ++i) {
+    const remote::WorldStep::Cycle& c = step.cycles[i];
+    const Nanoseconds t0_ns = clock_.now() + static_cast<Nanoseconds>(i) * cycle_ns;
+    if (c.t0_ns != t0_ns || c.t1_ns != t0_ns + cycle_ns) {
+      return Error::format(ErrorKind::kInvalidArgument,
+                           "world cycle {} runs from {} to {} ns: the sensor PC's half expects {} to {} ns (one "
+                           "cycle of {} ns after the other from its time)",
+                           i, c.t0_ns, c.t1_ns, t0_ns, t0_ns + cycle_ns, cycle_ns);
+    }
+    if (c.triggers_sent > per_cycle) {
+      return Error::format(ErrorKind::kInvalidArgument, "world cycle {} sent {} triggers: a cycle sends at most {}", i,
+                           c.triggers_sent, per_cycle);
+    }
+  }
+  follow_scale_ = step.time_scale;
+  follow_wall_start_ns_ = step.wall_start_ns;
+  for (const remote::WorldStep::Cycle& c : step.cycles) {
+    const Nanoseconds cycle_wall_ns = routeTimed() ? routeWallNs() : 0;
+    receiveRouted(c.triggers_sent, c.t1_ns, cycle_wall_ns);
+    const std::span<const Nanoseconds> arrivals =
+        routeTimed() ? std::span<const Nanoseconds>(routed_at_ns_) : std::span<const Nanoseconds>();
+    sensor_->step(c.t0_ns, c.t1_ns, {c.q0_rad, c.qd0_rad_s}, {c.q1_rad, c.qd1_rad_s}, routed_, arrivals);
+    clock_.advance();
+  }
+  return clock_.now();
+}
+
+bool EmulatedCell::routeTimed() const noexcept {
+  return follower_ ? follow_scale_ > 0.0 : clock_.timeScale() > 0.0;
+}
+
+Nanoseconds EmulatedCell::routeWallNs() noexcept {
+  if (!follower_) return clock_.scaledWallNs();
+  return static_cast<Nanoseconds>(
+      std::llround(static_cast<double>(clock_.wallNowNs() - follow_wall_start_ns_) * follow_scale_));
 }
 
 TriggerRouteCounters EmulatedCell::triggerRouteCounters() {
@@ -110,30 +226,40 @@ TriggerRouteCounters::Spread EmulatedCell::SpreadSums::spread() const noexcept {
   return s;
 }
 
-void EmulatedCell::receiveRouted(std::size_t sent, Nanoseconds cycle_wall_ns) noexcept {
+void EmulatedCell::receiveRouted(std::size_t sent, Nanoseconds t_end_ns, Nanoseconds cycle_wall_ns) noexcept {
   routed_.clear();
   routed_at_ns_.clear();
   route_counters_.sent += sent;
-  const bool timed = clock_.timeScale() > 0.0;
+  awaited_ += sent;
+  const bool timed = routeTimed();
   // The wait is on the real link: the steady clock, whatever wall clock the simulation follows.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::nanoseconds(kRouteWaitNs);
-  // Reads what has arrived; waits while fewer triggers have been read than sent, up to the deadline.
-  while (routed_.size() < routed_.capacity()) {
+  // Reads until the cycle's triggers have been read (what is on the socket beyond them is the later
+  // cycles' — the sensor PC's half reads a world step's cycles one after the other), or, waiting,
+  // up to the deadline; those not read by then are missing. A straggler — a trigger of a cycle that
+  // gave up on it, sent before that cycle's end — goes to the sensor with this cycle's triggers.
+  while (routed_.size() < routed_.capacity() && awaited_ > 0) {
     const std::optional<TriggerEvent> trigger = route_input_->receive();
     if (!trigger) {
-      if (route_counters_.received >= route_counters_.sent) break;
       if (std::chrono::steady_clock::now() >= deadline) {
-        route_counters_.missing += route_counters_.sent - route_counters_.received;
-        route_counters_.received = route_counters_.sent;  // a straggler is counted again when it comes
+        route_counters_.missing += awaited_;
+        stragglers_ += awaited_;
+        straggler_before_ns_ = t_end_ns;
+        awaited_ = 0;
         break;
       }
       std::this_thread::yield();
       continue;
     }
-    const Nanoseconds at_ns = timed ? clock_.scaledWallNs() : 0;
+    const Nanoseconds at_ns = timed ? routeWallNs() : 0;
     routed_.push_back(*trigger);
     routed_at_ns_.push_back(at_ns);
     ++route_counters_.received;
+    if (stragglers_ > 0 && trigger->t_ns < straggler_before_ns_) {
+      --stragglers_;
+    } else {
+      --awaited_;
+    }
     if (timed) {
       route_latency_.add(at_ns - trigger->t_ns);
       route_lateness_.add(cycle_wall_ns - trigger->t_ns);
@@ -149,6 +275,10 @@ Nanoseconds EmulatedCell::now() {
 
 Status EmulatedCell::sleepUntil(Nanoseconds t_ns) {
   catchUp();
+  if (follower_) {
+    return Error(ErrorKind::kRefused,
+                 "the sensor PC's half of a split cell keeps the robot's time: it steps only through followWorld");
+  }
   if (t_ns - clock_.now() > kLongestSleepNs) {
     return Error::format(ErrorKind::kInvalidArgument,
                          "sleepUntil {} s is {} s ahead of the controller time; at most an hour is allowed",
@@ -158,6 +288,7 @@ Status EmulatedCell::sleepUntil(Nanoseconds t_ns) {
     clock_.paceNextCycle();
     step();
   }
+  flushWorld();
   return {};
 }
 

@@ -26,30 +26,6 @@ namespace {
 
 double ms(Nanoseconds t) { return static_cast<double>(t) / 1e6; }
 
-// A trigger link in memory (EmulatedCell::routeTriggers): what is sent can be read at once, in
-// order, from a fixed ring (no allocation); the trigger with index `lose`, if any, is lost.
-class MemoryTriggerLink final : public ITriggerOutput, public ITriggerInput {
- public:
-  explicit MemoryTriggerLink(std::optional<std::uint64_t> lose = std::nullopt) : lose_(lose) {}
-  void send(const TriggerEvent& trigger) noexcept override {
-    if (lose_ && trigger.index == *lose_) return;
-    ring_[(head_ + size_++) % ring_.size()] = trigger;
-  }
-  std::optional<TriggerEvent> receive() noexcept override {
-    if (size_ == 0) return std::nullopt;
-    const TriggerEvent t = ring_[head_];
-    head_ = (head_ + 1) % ring_.size();
-    --size_;
-    return t;
-  }
-
- private:
-  std::optional<std::uint64_t> lose_;
-  std::array<TriggerEvent, 64> ring_{};
-  std::size_t head_ = 0;
-  std::size_t size_ = 0;
-};
-
 TEST(Sensor, InfoNamesTheEmulatorAndItsSpec) {
   auto cell = makeCell();
   const Result<SensorInfo> info = cell->sensor().info();

@@ -78,17 +78,17 @@ Result<SeamStart> RemoteCellControl::seamStart() {
   return out;
 }
 
-Status RemoteCellControl::needsMinorVersion1(std::string_view call) const {
+Status RemoteCellControl::needsMinorVersion(std::uint32_t minor, std::string_view call) const {
   const ProtocolVersion& v = connection_->session().server_version;
-  if (v.major == 1 && v.minor < 1) {
-    return Error::format(ErrorKind::kUnsupported, "{} speaks RLW protocol {}: {} needs 1.1",
-                         connection_->describe(), v.toString(), call);
+  if (v.major == 1 && v.minor < minor) {
+    return Error::format(ErrorKind::kUnsupported, "{} speaks RLW protocol {}: {} needs 1.{}",
+                         connection_->describe(), v.toString(), call, minor);
   }
   return {};
 }
 
 Status RemoteCellControl::resetForCalibration(const CalibrationCellConditions& setup) {
-  if (const Status s = needsMinorVersion1("a calibration cell"); !s.ok()) return s;
+  if (const Status s = needsMinorVersion(1, "a calibration cell"); !s.ok()) return s;
   wire::Request rq;
   wire::CellResetCalibrationRequest& m = *rq.mutable_cell_reset_calibration();
   m.set_robot_errors(toWire(setup.robot_errors));
@@ -97,7 +97,7 @@ Status RemoteCellControl::resetForCalibration(const CalibrationCellConditions& s
 }
 
 Result<CalibrationCellKnowledge> RemoteCellControl::calibrationCell() {
-  if (const Status s = needsMinorVersion1("a calibration cell"); !s.ok()) return s.error();
+  if (const Status s = needsMinorVersion(1, "a calibration cell"); !s.ok()) return s.error();
   wire::Request rq;
   rq.mutable_cell_calibration_setup();
   const Result<wire::Reply> reply = call(*connection_, rq);
@@ -121,7 +121,7 @@ Result<CalibrationCellKnowledge> RemoteCellControl::calibrationCell() {
 }
 
 Status RemoteCellControl::resetForTracking(const TrackingCellConditions& setup) {
-  if (const Status s = needsMinorVersion1("a tracking cell"); !s.ok()) return s;
+  if (const Status s = needsMinorVersion(1, "a tracking cell"); !s.ok()) return s;
   wire::Request rq;
   wire::CellResetTrackingRequest& m = *rq.mutable_cell_reset_tracking();
   m.set_seam(toWire(setup.seam));
@@ -133,7 +133,7 @@ Status RemoteCellControl::resetForTracking(const TrackingCellConditions& setup) 
 }
 
 Result<TrackingCellKnowledge> RemoteCellControl::trackingCell() {
-  if (const Status s = needsMinorVersion1("a tracking cell"); !s.ok()) return s.error();
+  if (const Status s = needsMinorVersion(1, "a tracking cell"); !s.ok()) return s.error();
   wire::Request rq;
   rq.mutable_cell_tracking_job();
   const Result<wire::Reply> reply = call(*connection_, rq);
@@ -154,7 +154,7 @@ Result<TrackingCellKnowledge> RemoteCellControl::trackingCell() {
 }
 
 Result<std::vector<FocalSample>> RemoteCellControl::trueFocalPoints() {
-  if (const Status s = needsMinorVersion1("the truth of a tracking cell"); !s.ok()) return s.error();
+  if (const Status s = needsMinorVersion(1, "the truth of a tracking cell"); !s.ok()) return s.error();
   std::vector<FocalSample> out;
   for (;;) {
     wire::Request rq;
@@ -171,6 +171,19 @@ Result<std::vector<FocalSample>> RemoteCellControl::trueFocalPoints() {
     }
   }
   return out;
+}
+
+Result<Nanoseconds> RemoteCellControl::followWorld(const WorldStep& step) {
+  if (const Status s = needsMinorVersion(2, "the world of a split cell"); !s.ok()) return s.error();
+  if (step.cycles.size() > WorldStep::kMaxCycles) {
+    return Error::format(ErrorKind::kInvalidArgument, "a world step of {} cycles: at most {} are sent at once",
+                         step.cycles.size(), WorldStep::kMaxCycles);
+  }
+  wire::Request rq;
+  write(step, *rq.mutable_cell_follow_world());
+  const Result<wire::Reply> reply = call(*connection_, rq);
+  if (!reply.ok()) return reply.error();
+  return Nanoseconds{reply->cell_follow_world().t_ns()};
 }
 
 }  // namespace rlw::remote

@@ -36,6 +36,11 @@ Status ServedCell::resetForTracking(const TrackingCellConditions& conditions) {
 }
 Result<TrackingCellKnowledge> ServedCell::trackingCell() { return noControls("tracking job"); }
 Result<std::vector<FocalSample>> ServedCell::trueFocalPoints() { return noControls("truth of where the laser fired"); }
+Result<Nanoseconds> ServedCell::followWorld(const WorldStep& step) {
+  (void)step;
+  return Error(ErrorKind::kUnsupported,
+               "this cell is not the sensor PC's half of a split emulated cell: it has no world to follow");
+}
 
 std::string Services::describe() const {
   std::string out;

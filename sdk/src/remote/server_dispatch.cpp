@@ -479,6 +479,7 @@ void ServerCore::dispatch(Connection& c, const wire::Request& rq, wire::Reply& r
     case R::kCellResetTracking:
     case R::kCellTrackingJob:
     case R::kCellTrueFocalPoints:
+    case R::kCellFollowWorld:
       break;
 
     case R::kHello:
@@ -580,6 +581,16 @@ void ServerCore::dispatchTestCell(Connection& c, const wire::Request& rq, wire::
       for (std::uint64_t i = from; i < focal->size() && i - from < limit; ++i) {
         write((*focal)[static_cast<std::size_t>(i)], *out.add_samples());
       }
+      return;
+    }
+    case R::kCellFollowWorld: {
+      WorldStep step;
+      if (fail(requireOwner(c, "followWorld")) || fail(read(rq.cell_follow_world(), step))) return;
+      const Result<Nanoseconds> now = cell_->followWorld(step);
+      if (fail(now.ok() ? Status{} : Status(now.error()))) return;
+      // The sensor's results of the cycles, for the hosts that drain them.
+      pump();
+      reply.mutable_cell_follow_world()->set_t_ns(*now);
       return;
     }
     default:

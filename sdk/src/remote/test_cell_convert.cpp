@@ -357,4 +357,60 @@ void read(const wire::FocalSample& in, FocalSample& out) noexcept {
   out.focal_point_mm = readVector(in.focal_point_mm());
 }
 
+void write(const WorldStep& in, wire::CellFollowWorldRequest& out) {
+  out.set_cell_key(in.cell_key);
+  out.set_time_scale(in.time_scale);
+  out.set_wall_start_ns(in.wall_start_ns);
+  out.mutable_cycles()->Reserve(static_cast<int>(in.cycles.size()));
+  for (const WorldStep::Cycle& c : in.cycles) {
+    wire::WorldCycle& w = *out.add_cycles();
+    w.set_t0_ns(c.t0_ns);
+    w.set_t1_ns(c.t1_ns);
+    write(c.q0_rad, *w.mutable_q0_rad());
+    write(c.qd0_rad_s, *w.mutable_qd0_rad_s());
+    write(c.q1_rad, *w.mutable_q1_rad());
+    write(c.qd1_rad_s, *w.mutable_qd1_rad_s());
+    w.set_triggers_sent(c.triggers_sent);
+  }
+}
+
+Status read(const wire::CellFollowWorldRequest& in, WorldStep& out) {
+  if (static_cast<std::size_t>(in.cycles_size()) > WorldStep::kMaxCycles) {
+    return Error::format(ErrorKind::kInvalidArgument, "cell_follow_world has {} cycles: at most {} are allowed",
+                         in.cycles_size(), WorldStep::kMaxCycles);
+  }
+  if (!(in.time_scale() >= 0.0)) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "cell_follow_world.time_scale {}: give 0 (lockstep) or a positive scale", in.time_scale());
+  }
+  WorldStep step;
+  step.cell_key = in.cell_key();
+  step.time_scale = in.time_scale();
+  step.wall_start_ns = in.wall_start_ns();
+  step.cycles.resize(static_cast<std::size_t>(in.cycles_size()));
+  for (int i = 0; i < in.cycles_size(); ++i) {
+    const wire::WorldCycle& w = in.cycles(i);
+    WorldStep::Cycle& c = step.cycles[static_cast<std::size_t>(i)];
+    if (w.t1_ns() <= w.t0_ns()) {
+      return Error::format(ErrorKind::kInvalidArgument,
+                           "cell_follow_world.cycles[{}] ends at {} ns, not after its start {} ns", i, w.t1_ns(),
+                           w.t0_ns());
+    }
+    c.t0_ns = w.t0_ns();
+    c.t1_ns = w.t1_ns();
+    c.triggers_sent = w.triggers_sent();
+    const std::pair<const WireDoubles*, JointVector*> vectors[] = {
+        {&w.q0_rad(), &c.q0_rad}, {&w.qd0_rad_s(), &c.qd0_rad_s}, {&w.q1_rad(), &c.q1_rad}, {&w.qd1_rad_s(), &c.qd1_rad_s}};
+    const char* names[] = {"q0_rad", "qd0_rad_s", "q1_rad", "qd1_rad_s"};
+    for (std::size_t v = 0; v < 4; ++v) {
+      if (const Status s = read(*vectors[v].first, *vectors[v].second, fmt::format("cell_follow_world.cycles[{}].{}", i, names[v]));
+          !s.ok()) {
+        return s;
+      }
+    }
+  }
+  out = std::move(step);
+  return {};
+}
+
 }  // namespace rlw::remote::detail

@@ -1,5 +1,5 @@
 // test_cell_convert.hpp — the value types of the calibration and tracking test cells to and from
-// their messages in sdk/proto/rlw/protocol/v1/test_cell.proto (protocol 1.1; docs/protocol.md), one
+// their messages in sdk/proto/rlw/protocol/v1/test_cell.proto (protocol 1.1, and 1.2's world of a split cell; docs/protocol.md), one
 // to one and bit for bit, as wire_convert.hpp does for the interfaces' types.
 //
 // write() never fails. read() checks what the schema cannot say — unit quaternions, known enum
@@ -10,8 +10,10 @@
 #include <string_view>
 
 #include "rlw/core/result.hpp"
+#include "rlw/protocol/v1/session.pb.h"
 #include "rlw/protocol/v1/test_cell.pb.h"
 #include "rlw/remote/served_cell.hpp"
+#include "rlw/remote/world_step.hpp"
 
 namespace rlw::remote::detail {
 
@@ -39,5 +41,11 @@ Status read(const wire::TrackingJob& in, TrackingJob& out, std::string_view what
 
 void write(const FocalSample& in, wire::FocalSample& out);
 void read(const wire::FocalSample& in, FocalSample& out) noexcept;
+
+// Protocol 1.2: the world of a split emulated cell.
+void write(const WorldStep& in, wire::CellFollowWorldRequest& out);
+/// At most WorldStep::kMaxCycles cycles, six values per joint vector, t1 after t0, a time scale
+/// that is not negative.
+Status read(const wire::CellFollowWorldRequest& in, WorldStep& out);
 
 }  // namespace rlw::remote::detail

@@ -65,7 +65,7 @@ TEST(RemoteInterfaces, TheHandshakeSaysWhatThePortOffers) {
   ASSERT_FALSE(wrong.ok());
   EXPECT_EQ(wrong.error().kind(), ErrorKind::kUnsupported);
   EXPECT_NE(wrong.error().message().find("offers no sensor"), std::string_view::npos) << wrong.error().message();
-  EXPECT_TRUE(served->waitForLog("hello from 'owner', protocol 1.1"));
+  EXPECT_TRUE(served->waitForLog("hello from 'owner', protocol 1.2"));
 }
 
 TEST(RemoteInterfaces, InfoAndStatusCrossTheWireUnchanged) {

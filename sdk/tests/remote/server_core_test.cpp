@@ -366,6 +366,18 @@ std::vector<wire::Request> numericRequests(EmulatedCell& cell) {
     r.mutable_cell_reset_tracking()->set_reorder_fraction(0.03);
     r.mutable_cell_reset_tracking()->set_loss_fraction(0.02);
   }));
+  out.push_back(request([](wire::Request& r) {
+    wire::CellFollowWorldRequest& m = *r.mutable_cell_follow_world();
+    m.set_time_scale(1.0);
+    wire::WorldCycle& c = *m.add_cycles();
+    c.set_t1_ns(4'000'000);
+    for (int j = 0; j < 6; ++j) {
+      c.add_q0_rad(0.1);
+      c.add_qd0_rad_s(0.0);
+      c.add_q1_rad(0.1);
+      c.add_qd1_rad_s(0.0);
+    }
+  }));
   return out;
 }
 
@@ -753,6 +765,109 @@ TEST(ServerCore, ABadCalibrationOrTrackingResetIsRefusedNamingTheFieldAndMakesNo
   // A cell that has not been made one says so: not a silent, empty answer.
   const wire::Reply job = observer.call(request([](wire::Request& r) { r.mutable_cell_tracking_job(); }));
   EXPECT_EQ(errorOf(job), ErrorKind::kUnsupported);
+}
+
+// ---- the world of a split cell (protocol 1.2) ------------------------------------------------
+
+// The sensor PC's half of a split cell that records the world steps it is given.
+class RecordingWorldCell final : public ServedCell {
+ public:
+  explicit RecordingWorldCell(EmulatedCell& cell) : cell_(cell) {}
+  std::string name() const override { return "recording"; }
+  IRobot* robot() override { return nullptr; }
+  ILaser* laser() override { return nullptr; }
+  IClock* clock() override { return nullptr; }
+  ICamera* camera() override { return nullptr; }
+  ISensor* sensor() override { return &cell_.sensor(); }
+  bool offersCellControl() const override { return true; }
+  Result<Nanoseconds> followWorld(const WorldStep& step) override {
+    steps.push_back(step);
+    return step.cycles.empty() ? Nanoseconds{0} : step.cycles.back().t1_ns;
+  }
+  std::vector<WorldStep> steps;
+
+ private:
+  EmulatedCell& cell_;
+};
+
+wire::Request worldStep(std::size_t cycles) {
+  return request([cycles](wire::Request& r) {
+    wire::CellFollowWorldRequest& m = *r.mutable_cell_follow_world();
+    m.set_cell_key("rx90 seed 1");
+    for (std::size_t i = 0; i < cycles; ++i) {
+      wire::WorldCycle& c = *m.add_cycles();
+      c.set_t0_ns(static_cast<std::int64_t>(i) * 4'000'000);
+      c.set_t1_ns(static_cast<std::int64_t>(i + 1) * 4'000'000);
+      for (int j = 0; j < 6; ++j) {
+        c.add_q0_rad(0.1 * j);
+        c.add_qd0_rad_s(0.0);
+        c.add_q1_rad(0.1 * j + 1e-4);
+        c.add_qd1_rad_s(0.025);
+      }
+      c.set_triggers_sent(1);
+    }
+  });
+}
+
+// The world port is owned by the robot's half: an observer's step is refused; every step is read
+// and checked before the cell sees it (too many cycles, a joint vector of five, a cycle that ends
+// before it starts, a negative time scale, a NaN: each kInvalidArgument naming the field, nothing given
+// to the cell); a good one reaches the cell value for value and its new results are taken for the
+// sensor's hosts. A cell that is not the sensor PC's half answers kUnsupported.
+TEST(ServerCore, AWorldStepIsTheOwnersAndIsCheckedBeforeTheCellSeesIt) {
+  std::unique_ptr<EmulatedCell> cell = std::move(*EmulatedCell::create(EmulatedCellConfig::defaults()));
+  RecordingWorldCell served(*cell);
+  ServerCore core(served, detail::CoreConfig{});
+  core.addListener(Services::worldPort(), "world port");
+  CoreClient owner(core);
+  ASSERT_TRUE(owner.hello().has_hello());
+  CoreClient observer(core);
+  ASSERT_TRUE(observer.hello().has_hello());
+  ASSERT_TRUE(owner.call(request([](wire::Request& r) { r.mutable_acquire_ownership(); })).has_acquire_ownership());
+  EXPECT_EQ(errorOf(observer.call(worldStep(2))), ErrorKind::kRefused);
+
+  const auto refused = [&](wire::Request r, const std::string& words) {
+    const wire::Reply reply = owner.call(r);
+    ASSERT_EQ(errorOf(reply), ErrorKind::kInvalidArgument) << reply.ShortDebugString();
+    EXPECT_NE(reply.error().message().find(words), std::string::npos) << reply.error().message();
+  };
+  refused(worldStep(WorldStep::kMaxCycles + 1), "cell_follow_world has 1025 cycles: at most 1024");
+  wire::Request five = worldStep(3);
+  five.mutable_cell_follow_world()->mutable_cycles(2)->mutable_qd1_rad_s()->RemoveLast();
+  refused(five, "cell_follow_world.cycles[2].qd1_rad_s has 5 values");
+  wire::Request backwards = worldStep(2);
+  backwards.mutable_cell_follow_world()->mutable_cycles(1)->set_t1_ns(4'000'000);
+  refused(backwards, "cell_follow_world.cycles[1] ends at 4000000 ns, not after its start");
+  wire::Request negative = worldStep(1);
+  negative.mutable_cell_follow_world()->set_time_scale(-1.0);
+  refused(negative, "time_scale -1");
+  wire::Request nan = worldStep(2);
+  nan.mutable_cell_follow_world()->mutable_cycles(1)->set_q1_rad(2, std::nan(""));
+  refused(nan, "q1_rad");
+  EXPECT_TRUE(served.steps.empty());
+
+  const wire::Reply good = owner.call(worldStep(25));
+  ASSERT_TRUE(good.has_cell_follow_world()) << good.ShortDebugString();
+  EXPECT_EQ(good.cell_follow_world().t_ns(), 100'000'000);
+  ASSERT_EQ(served.steps.size(), 1U);
+  const WorldStep& step = served.steps.front();
+  EXPECT_EQ(step.cell_key, "rx90 seed 1");
+  ASSERT_EQ(step.cycles.size(), 25U);
+  EXPECT_EQ(step.cycles[24].t0_ns, 96'000'000);
+  EXPECT_EQ(step.cycles[24].q1_rad[5], 0.5 + 1e-4);
+  EXPECT_EQ(step.cycles[24].qd1_rad_s[3], 0.025);
+  EXPECT_EQ(step.cycles[24].triggers_sent, 1U);
+
+  // A test cell that is not the sensor PC's half of a split cell has no world to follow.
+  RecordingTestCell whole(*cell);
+  ServerCore whole_core(whole, detail::CoreConfig{});
+  whole_core.addListener(Services::robotPort(), "robot port");
+  CoreClient host(whole_core);
+  ASSERT_TRUE(host.hello().has_hello());
+  ASSERT_TRUE(host.call(request([](wire::Request& r) { r.mutable_acquire_ownership(); })).has_acquire_ownership());
+  const wire::Reply unsupported = host.call(worldStep(1));
+  ASSERT_EQ(errorOf(unsupported), ErrorKind::kUnsupported) << unsupported.ShortDebugString();
+  EXPECT_NE(unsupported.error().message().find("no world to follow"), std::string::npos);
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ struct ProtocolVersion {
   std::string toString() const { return std::to_string(major) + "." + std::to_string(minor); }
 };
 
-inline constexpr ProtocolVersion kProtocolVersion{1, 1};
+inline constexpr ProtocolVersion kProtocolVersion{1, 2};
 
 /// The largest frame either side accepts unless configured otherwise: 1 MiB.
 inline constexpr std::size_t kDefaultMaxFrameBytes = std::size_t{1} << 20;

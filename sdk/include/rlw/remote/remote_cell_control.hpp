@@ -12,6 +12,7 @@
 
 #include "rlw/remote/connection.hpp"
 #include "rlw/remote/served_cell.hpp"
+#include "rlw/remote/world_step.hpp"
 
 namespace rlw::remote {
 
@@ -49,9 +50,14 @@ class RemoteCellControl {
   /// many frames as it takes).
   Result<std::vector<FocalSample>> trueFocalPoints();
 
+  // Protocol 1.2: the sensor PC's half of a split emulated cell (the robot's half calls it).
+  /// Steps the sensor PC's half through the cycles of `step` (WorldStep::kMaxCycles at most);
+  /// returns its controller time after them. Owner only.
+  Result<Nanoseconds> followWorld(const WorldStep& step);
+
  private:
-  /// kUnsupported, naming the call, when the server speaks a protocol older than 1.1.
-  Status needsMinorVersion1(std::string_view call) const;
+  /// kUnsupported, naming the call, when the server speaks a protocol older than 1.`minor`.
+  Status needsMinorVersion(std::uint32_t minor, std::string_view call) const;
 
   std::shared_ptr<Connection> connection_;
 };

@@ -23,6 +23,7 @@
 #include "rlw/interfaces/i_sensor.hpp"
 #include "rlw/kinematics/actual_robot_model.hpp"
 #include "rlw/motion/tool.hpp"
+#include "rlw/remote/world_step.hpp"
 #include "rlw/seam/seam_model.hpp"
 #include "rlw/sensor/sensor_features.hpp"
 #include "rlw/tracking/seam_tracker_config.hpp"
@@ -113,6 +114,12 @@ class ServedCell {
   virtual Result<TrackingCellKnowledge> trackingCell();
   /// Where the laser's focal point really was, every cycle it fired since the cell was made.
   virtual Result<std::vector<FocalSample>> trueFocalPoints();
+
+  // Since protocol 1.2: the sensor PC's half of an emulated cell split over two processes.
+  /// Steps the sensor PC's half through the cycles the robot's half has stepped (WorldStep); the
+  /// server then takes the sensor's new results. Returns the half's controller time after them;
+  /// kUnsupported from any other cell.
+  virtual Result<Nanoseconds> followWorld(const WorldStep& step);
 };
 
 /// A ServedCell over implementations that live elsewhere (any may be nullptr), without the

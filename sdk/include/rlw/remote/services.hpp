@@ -21,6 +21,9 @@ struct Services {
   static Services robotPort() noexcept { return {true, true, true, true, false, true}; }
   /// The sensor's port.
   static Services sensorPort() noexcept { return {false, false, false, false, true, false}; }
+  /// The world port of the sensor PC's half of an emulated cell split over two processes: the
+  /// test-cell controls only, which its robot's half owns (a fresh cell, the truth, WorldStep).
+  static Services worldPort() noexcept { return {false, false, false, false, false, true}; }
   /// "robot, laser, clock", or "nothing".
   std::string describe() const;
 };

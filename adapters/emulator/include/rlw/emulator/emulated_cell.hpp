@@ -22,6 +22,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "rlw/core/result.hpp"
@@ -30,6 +31,7 @@
 #include "rlw/emulator/emulated_laser.hpp"
 #include "rlw/emulator/emulated_robot.hpp"
 #include "rlw/emulator/emulated_sensor.hpp"
+#include "rlw/emulator/i_world_link.hpp"
 #include "rlw/emulator/simulated_clock.hpp"
 #include "rlw/emulator/trigger_route_counters.hpp"
 #include "rlw/emulator/wall_clock.hpp"
@@ -80,6 +82,37 @@ class EmulatedCell final : public IClock {
   void routeTriggers(ITriggerOutput& output, ITriggerInput& input);
   TriggerRouteCounters triggerRouteCounters();
 
+  // A cell split over two processes (docs/emulator.md, "A cell in two processes"): the robot's half
+  // (`rlw serve --robot-only`) and the sensor PC's half (`--sensor-only`), each a cell made alike.
+  /// At most this many cycles go in one world step in lockstep.
+  static constexpr std::size_t kWorldBatchCycles = 32;
+  /// What the cell is — arm, seeds, cycle, the sensor's timing and faults —: two cells made alike
+  /// have the same key, and the sensor PC's half follows only the world of its own key.
+  const std::string& worldKey() const noexcept { return world_key_; }
+  /// Makes this cell the robot's half, from its first cycle on (at a positive time_scale the cycles
+  /// since the cell was made are sent at once): every trigger the controller runtime
+  /// sends leaves through `output` (a datagram to the sensor PC's half) and its own sensor is no
+  /// longer stepped; the cycles it steps — the arm's true link states at both ends, the triggers
+  /// sent — go to the sensor PC's half through `world`: at a positive time_scale every cycle, in
+  /// lockstep kWorldBatchCycles at a time and at the end of every sleepUntil, so that the sensor
+  /// PC's half has the robot's time whenever the cell answers a call. Both must outlive the cell.
+  void sendWorldThrough(ITriggerOutput& output, IWorldLink& world);
+  /// World steps that failed (the sensor PC's half gone or refusing them), and the last one's error.
+  std::size_t worldLinkFailures() const noexcept { return world_failures_; }
+  const std::string& lastWorldLinkError() const noexcept { return world_error_; }
+  /// Makes this cell the sensor PC's half: it keeps the robot's time and steps only through
+  /// followWorld, its sensor PC reading the triggers from `input` (the route of routeTriggers, at
+  /// the robot's time base). Its time_scale must be 0 (kRefused otherwise, nothing changed).
+  /// `input` must outlive the cell; datagrams waiting on it are dropped.
+  Status followWorldFrom(ITriggerInput& input);
+  /// Steps the sensor PC's half through the robot's cycles: for each, the triggers sent in it are
+  /// read from the input (waited for up to kRouteWaitNs of real time, then missing), and the sensor
+  /// takes its images at the actual pose from the cycle's link states. Returns the controller time
+  /// after them. kRefused when the cell is not the sensor PC's half; kInvalidArgument, with nothing
+  /// stepped, for another cell's key or cycles that are not one cycle long each, one after the
+  /// other from this cell's time, or send more triggers than a cycle can.
+  Result<Nanoseconds> followWorld(const remote::WorldStep& step);
+
   // Test hooks: the world around the controller.
   /// Engages the emergency stop: the robot stops on its emergency ramp, then its power drops; the
   /// laser's interlock opens (light off at once).
@@ -119,8 +152,13 @@ class EmulatedCell final : public IClock {
   /// One controller cycle of every part.
   void step() noexcept;
   /// The triggers of a cycle through the route: into routed_ (and their readings, routed_at_ns_);
-  /// `cycle_wall_ns`: the scaled wall clock when the cycle began.
-  void receiveRouted(std::size_t sent, Nanoseconds cycle_wall_ns) noexcept;
+  /// `t_end_ns`: the cycle's end; `cycle_wall_ns`: the scaled wall clock when the cycle began.
+  void receiveRouted(std::size_t sent, Nanoseconds t_end_ns, Nanoseconds cycle_wall_ns) noexcept;
+  /// The scaled wall clock of the route's readings: the cell's, or the robot's half's when following.
+  Nanoseconds routeWallNs() noexcept;
+  bool routeTimed() const noexcept;
+  /// The robot's half: sends the cycles stepped since the last world step.
+  void flushWorld();
 
   // Sums of a duration over the triggers received (TriggerRouteCounters::Spread).
   struct SpreadSums {
@@ -146,9 +184,21 @@ class EmulatedCell final : public IClock {
   std::vector<TriggerEvent> routed_;     ///< a cycle's triggers read from the route (reserved once)
   std::vector<Nanoseconds> routed_at_ns_;  ///< when each was read, on the scaled wall clock
   TriggerRouteCounters route_counters_;
+  std::size_t awaited_ = 0;      ///< triggers sent that the route has not read yet
+  std::size_t stragglers_ = 0;   ///< triggers counted missing that may still come
+  Nanoseconds straggler_before_ns_ = 0;  ///< they were sent before this time
   SpreadSums route_latency_;
   SpreadSums route_lateness_;
   SpreadSums route_link_;
+
+  std::string world_key_;
+  IWorldLink* world_ = nullptr;    ///< the robot's half: where its cycles go
+  remote::WorldStep world_step_;   ///< the cycles not yet sent (reserved once)
+  std::size_t world_failures_ = 0;
+  std::string world_error_;
+  bool follower_ = false;          ///< the sensor PC's half
+  double follow_scale_ = 0.0;      ///< the robot's half's time base (WorldStep)
+  Nanoseconds follow_wall_start_ns_ = 0;
 };
 
 }  // namespace rlw

@@ -43,6 +43,10 @@ class SimulatedClock {
   Nanoseconds scaledWallNs() noexcept;
   /// One whole cycle on.
   void advance() noexcept { ++cycle_; }
+  /// The wall clock's time when the clock was made (its controller time 0), ns.
+  Nanoseconds wallStartNs() const noexcept { return wall_start_ns_; }
+  /// The wall clock now, ns.
+  Nanoseconds wallNowNs() noexcept { return wall_->now(); }
 
  private:
   SimulatedClock(Nanoseconds cycle_ns, double time_scale, WallClock& wall) noexcept;
