@@ -1,16 +1,16 @@
 // emulator_certificate.hpp — the one in-process conformance run of the tool's tests: every
 // profile against the emulator, `rlw conformance --robot emulator --sensor emulator --json F
 // --junit F --html F`, made the first time a test of this process asks for it and kept for the
-// others; and beside it, at the same time, the same profiles over the wire: `rlw serve --cell
-// emulator --time lockstep` and `rlw conformance --robot tcp://… --sensor tcp://… --check …` (all
-// but Cell.Calibration's Repeats checks: leftOffTheWire), each a process of its own (the served run's client and server take turns, so the in-process run has a core to
-// itself meanwhile). Conformance.* read the in-process certificate, summary, JUnit XML and HTML
-// report; Serve.TheWholeSuite… compares the served cell's figures with it. And a third run beside
-// them: the cell in two processes (`rlw serve --sensor-only`, `rlw serve --robot-only` driving it,
-// the trigger a UDP datagram between them) and `rlw conformance` against both halves; Serve.TheWholeSuite…InTwoProcesses compares its figures likewise. ctest runs those tests
-// in one process of their own (cli/tests/CMakeLists.txt, rlw_tool_conformance_tests), so that the
-// suites run once in process and once over the wire per build; a test that lands in another
-// process still gets both runs, made there.
+// others; and beside it, at the same time, two runs over the wire, each of its processes its own
+// (a served run's client and servers take turns, so the in-process run has a core meanwhile):
+// the cell served whole (`rlw serve --cell emulator --time lockstep`) and the cell in two
+// processes (`rlw serve --sensor-only`, `rlw serve --robot-only` driving it, the trigger a UDP
+// datagram between them), each certified by `rlw conformance --robot tcp://… --sensor tcp://…
+// --check …` with what leftOffTheWire does not leave off. Conformance.* read the in-process
+// certificate, summary, JUnit XML and HTML report; Serve.TheWholeSuite… compare the served runs'
+// figures with it. ctest runs those tests in one process of their own (cli/tests/CMakeLists.txt,
+// rlw_tool_conformance_tests), so that the suites run once in process and once per deployment over
+// the wire per build; a test that lands in another process still gets the runs, made there.
 #pragma once
 
 #include <unistd.h>
@@ -72,20 +72,26 @@ inline EmulatorCertificate makeEmulatorCertificate() {
     return r;
 }
 
-/// What the served run leaves off: Cell.Calibration's Repeats checks, the same three procedures on
-/// ten seeds each — 30 of the profile's 36 runs, and over the wire most of its time (93 s against
-/// 29 s in process in the sanitizer build, where CI runs these tests). Their way over the wire is
-/// that of the procedures' own checks, which the served run has.
-inline bool leftOffTheWire(std::string_view profile, std::string_view check) {
-  return profile == "Cell.Calibration" && check.ends_with("Repeats");
+/// Which served run: the cell served whole, or in two processes.
+enum class Deployment { kWhole, kTwoProcesses };
+
+/// What a served run leaves off. Both: Cell.Calibration's Repeats checks, the same three
+/// procedures on ten seeds each — 30 of the profile's 36 runs, and over the wire most of its time
+/// (93 s against 29 s in process in the sanitizer build, where CI runs these tests); their way over
+/// the wire is that of the procedures' own checks, which the runs have. The cell served whole:
+/// Cell.Calibration altogether — its way over the wire (the robot port, its camera, the sensor
+/// port) is the same in both deployments, and the run in two processes has it.
+inline bool leftOffTheWire(Deployment deployment, std::string_view profile, std::string_view check) {
+  if (profile != "Cell.Calibration") return false;
+  return deployment == Deployment::kWhole || check.ends_with("Repeats");
 }
 
 /// Every check of every profile but those, for `--check`.
-inline std::string servedChecks() {
+inline std::string servedChecks(Deployment deployment) {
   std::string out;
   for (const conformance::Profile& p : conformance::profiles()) {
     for (const std::string& c : conformance::registeredChecks(p)) {
-      if (leftOffTheWire(p.name, c)) continue;
+      if (leftOffTheWire(deployment, p.name, c)) continue;
       if (!out.empty()) out += ",";
       out += c;
     }
@@ -93,13 +99,14 @@ inline std::string servedChecks() {
   return out;
 }
 
-/// `rlw conformance` against a served cell's robot and sensor ports, with every check but those
-/// left off the wire.
-inline std::unique_ptr<RlwProcess> servedConformance(int robot_port, int sensor_port) {
+/// `rlw conformance` against a served cell's robot and sensor ports, with every check the
+/// deployment's run does not leave off.
+inline std::unique_ptr<RlwProcess> servedConformance(Deployment deployment, int robot_port, int sensor_port) {
   const auto address = [](int port) { return "tcp://127.0.0.1:" + std::to_string(port); };
   return std::make_unique<RlwProcess>("conformance",
                                       std::vector<std::string>{"--robot", address(robot_port), "--sensor",
-                                                               address(sensor_port), "--check", servedChecks()});
+                                                               address(sensor_port), "--check",
+                                                               servedChecks(deployment)});
 }
 
 inline void collect(RlwProcess* conformance, ServeProcess& server, ServedCertificate& into) {
@@ -120,7 +127,7 @@ inline const CertificateRuns& certificateRuns() {
     ServeProcess server({"--cell", "emulator", "--time", "lockstep", "--robot-port", "0", "--sensor-port", "0"});
     r.served.serving = server.waitUntilServing();
     std::unique_ptr<RlwProcess> remote;
-    if (r.served.serving) remote = servedConformance(server.robot_port, server.sensor_port);
+    if (r.served.serving) remote = servedConformance(Deployment::kWhole, server.robot_port, server.sensor_port);
 
     // The cell in two processes: the sensor PC's half first, then the robot's half driving it.
     ServeProcess sensor_pc({"--cell", "emulator", "--sensor-only", "--time", "lockstep", "--sensor-port", "0",
@@ -136,7 +143,7 @@ inline const CertificateRuns& certificateRuns() {
           "tcp://127.0.0.1:" + std::to_string(world_port), "--trigger-udp", "127.0.0.1:" + std::to_string(trigger_port)});
       const int robot_port = robot->servingPort("on robot port ");
       r.split.serving = robot_port > 0;
-      if (r.split.serving) split = servedConformance(robot_port, sensor_port);
+      if (r.split.serving) split = servedConformance(Deployment::kTwoProcesses, robot_port, sensor_port);
     }
 
     r.local = makeEmulatorCertificate();

@@ -53,7 +53,8 @@ bool isRx90Check(const std::string& id) { return id.ends_with("/rx90") || id.end
 // The served run is made beside the in-process one (emulator_certificate.hpp).
 // A served run passed every check it ran, each with the verdict and every figure of the same check
 // in process, to the last bit; the number of figures compared by profile.
-std::map<std::string, std::size_t> expectTheFiguresOfTheCellInProcess(const ServedCertificate& served) {
+std::map<std::string, std::size_t> expectTheFiguresOfTheCellInProcess(const ServedCertificate& served,
+                                                                      Deployment deployment) {
   std::map<std::string, std::size_t> figures_of_profile;
   const Outcome& remote = served.conformance;
   EXPECT_EQ(remote.code, 0) << remote.err;
@@ -66,13 +67,13 @@ std::map<std::string, std::size_t> expectTheFiguresOfTheCellInProcess(const Serv
   EXPECT_EQ(local.outcome.code, 0) << local.outcome.err;
   const std::map<std::string, google::protobuf::Struct> in_process = checksById(local.certificate);
   const std::map<std::string, google::protobuf::Struct> over_the_wire = checksById(remote_certificate);
-  // Every check of every profile, once for the RX90, but Cell.Calibration's Repeats (leftOffTheWire).
+  // Every check of every profile, once for the RX90, but those the run leaves off (leftOffTheWire).
   std::size_t rx90_checks = 0;
   for (const auto& [id, check] : in_process) {
-    rx90_checks += isRx90Check(id) && !leftOffTheWire(check.fields().at("profile").string_value(),
+    rx90_checks += isRx90Check(id) && !leftOffTheWire(deployment, check.fields().at("profile").string_value(),
                                                       check.fields().at("name").string_value());
   }
-  EXPECT_GE(rx90_checks, 30U);
+  EXPECT_GE(rx90_checks, deployment == Deployment::kWhole ? 25U : 30U);
   EXPECT_EQ(over_the_wire.size(), rx90_checks);
   for (const auto& [id, check] : over_the_wire) {
     const auto local_check = in_process.find(inProcessId(id));
@@ -97,18 +98,19 @@ std::map<std::string, std::size_t> expectTheFiguresOfTheCellInProcess(const Serv
   }
   std::size_t figures = 0;
   for (const char* profile : {"Robot.Motion", "Cell.Sync", "Cell.Calibration", "Cell.Tracking"}) {
+    if (deployment == Deployment::kWhole && std::string_view(profile) == "Cell.Calibration") continue;
     EXPECT_GT(figures_of_profile[profile], 10U) << profile;
     std::printf("%s: %zu figures compared\n", profile, figures_of_profile[profile]);
     figures += figures_of_profile[profile];
   }
-  EXPECT_GT(figures, 150U);
+  EXPECT_GT(figures, deployment == Deployment::kWhole ? 120U : 160U);
   return figures_of_profile;
 }
 
 TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProcess) {
   const ServedCertificate& served = servedCertificate();
   ASSERT_TRUE(served.serving) << served.server_err;
-  expectTheFiguresOfTheCellInProcess(served);
+  expectTheFiguresOfTheCellInProcess(served, Deployment::kWhole);
   const Outcome& remote = served.conformance;
   ASSERT_EQ(remote.code, 0) << remote.err;
   const auto& adapter = served.certificate.fields().at("adapters").list_value().values(0).struct_value().fields();
@@ -123,7 +125,7 @@ TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProces
   EXPECT_NE(err.find("made a fresh cell"), std::string::npos);
   EXPECT_NE(err.find("stopping: bringing the robot to rest"), std::string::npos) << err.substr(err.size() - 500);
   const google::protobuf::Struct summary = parseJson(served.server_out);
-  EXPECT_GE(field(summary, "connections"), 50.0);  // a robot connection per check, a sensor one per cell check
+  EXPECT_GE(field(summary, "connections"), 40.0);  // a robot connection per check, a sensor one per cell check
   EXPECT_EQ(field(summary, "protocol_errors"), 0.0);
 }
 
@@ -134,10 +136,9 @@ TEST(Serve, TheWholeSuitePassesAgainstAServedCellWithTheFiguresOfTheCellInProces
 TEST(Serve, TheWholeSuitePassesAgainstTheCellInTwoProcessesWithTheFiguresOfTheCellInProcess) {
   const CertificateRuns& runs = certificateRuns();
   ASSERT_TRUE(runs.split.serving) << runs.split.server_err << runs.sensor_pc_err;
-  const std::map<std::string, std::size_t> figures = expectTheFiguresOfTheCellInProcess(runs.split);
-  // As many as the cell served whole gives: every check of every profile.
-  const std::map<std::string, std::size_t> whole = expectTheFiguresOfTheCellInProcess(runs.served);
-  EXPECT_EQ(figures, whole);
+  const std::map<std::string, std::size_t> figures =
+      expectTheFiguresOfTheCellInProcess(runs.split, Deployment::kTwoProcesses);
+  EXPECT_GE(figures.count("Cell.Calibration") == 0 ? 0 : figures.at("Cell.Calibration"), 40U);
 
   EXPECT_EQ(runs.split.server_exit, 0) << runs.split.server_err;
   EXPECT_EQ(runs.sensor_pc_exit, 0) << runs.sensor_pc_err;
