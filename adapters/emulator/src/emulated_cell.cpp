@@ -80,7 +80,7 @@ void EmulatedCell::step() noexcept {
   const Nanoseconds t_end_ns = t_start_ns + clock_.cycleNs();
   const EmulatedJointPort& arm = robot_->jointPort();
   const EmulatedSensor::LinkState at_start{arm.linkJoints(), arm.linkVelocities()};
-  const Nanoseconds cycle_wall_ns = route_input_ != nullptr && routeTimed() ? routeWallNs() : 0;
+  const Nanoseconds cycle_wall_ns = (route_input_ != nullptr || world_ != nullptr) && routeTimed() ? routeWallNs() : 0;
   robot_->step(t_end_ns);
   clock_.advance();
   // The controller's process outputs are wired to the laser controller.
@@ -100,6 +100,7 @@ void EmulatedCell::step() noexcept {
     c.q1_rad = at_end.q_rad;
     c.qd1_rad_s = at_end.qd_rad_s;
     c.triggers_sent = static_cast<std::uint32_t>(robot_->cycleTriggers().size());
+    c.wall_ns = cycle_wall_ns;
     if (clock_.timeScale() > 0.0 || world_step_.cycles.size() >= kWorldBatchCycles) flushWorld();
     return;
   }
@@ -179,8 +180,7 @@ Result<Nanoseconds> EmulatedCell::followWorld(const remote::WorldStep& step) {
   follow_scale_ = step.time_scale;
   follow_wall_start_ns_ = step.wall_start_ns;
   for (const remote::WorldStep::Cycle& c : step.cycles) {
-    const Nanoseconds cycle_wall_ns = routeTimed() ? routeWallNs() : 0;
-    receiveRouted(c.triggers_sent, c.t1_ns, cycle_wall_ns);
+    receiveRouted(c.triggers_sent, c.t1_ns, routeTimed() ? c.wall_ns : 0);
     const std::span<const Nanoseconds> arrivals =
         routeTimed() ? std::span<const Nanoseconds>(routed_at_ns_) : std::span<const Nanoseconds>();
     sensor_->step(c.t0_ns, c.t1_ns, {c.q0_rad, c.qd0_rad_s}, {c.q1_rad, c.qd1_rad_s}, routed_, arrivals);
@@ -251,7 +251,13 @@ void EmulatedCell::receiveRouted(std::size_t sent, Nanoseconds t_end_ns, Nanosec
       std::this_thread::yield();
       continue;
     }
-    const Nanoseconds at_ns = timed ? routeWallNs() : 0;
+    // The sensor PC's half times a trigger by its datagram's arrival where the socket knows it (it
+    // reads a cycle's datagrams only once the cycle's world step has come).
+    const std::optional<Nanoseconds> arrival = follower_ ? route_input_->arrivalSteadyNs() : std::nullopt;
+    const Nanoseconds at_ns = !timed ? 0
+                              : arrival ? static_cast<Nanoseconds>(std::llround(
+                                              static_cast<double>(*arrival - follow_wall_start_ns_) * follow_scale_))
+                                        : routeWallNs();
     routed_.push_back(*trigger);
     routed_at_ns_.push_back(at_ns);
     ++route_counters_.received;

@@ -371,6 +371,7 @@ void write(const WorldStep& in, wire::CellFollowWorldRequest& out) {
     write(c.q1_rad, *w.mutable_q1_rad());
     write(c.qd1_rad_s, *w.mutable_qd1_rad_s());
     w.set_triggers_sent(c.triggers_sent);
+    w.set_wall_ns(c.wall_ns);
   }
 }
 
@@ -399,6 +400,7 @@ Status read(const wire::CellFollowWorldRequest& in, WorldStep& out) {
     c.t0_ns = w.t0_ns();
     c.t1_ns = w.t1_ns();
     c.triggers_sent = w.triggers_sent();
+    c.wall_ns = w.wall_ns();
     const std::pair<const WireDoubles*, JointVector*> vectors[] = {
         {&w.q0_rad(), &c.q0_rad}, {&w.qd0_rad_s(), &c.qd0_rad_s}, {&w.q1_rad(), &c.q1_rad}, {&w.qd1_rad_s(), &c.qd1_rad_s}};
     const char* names[] = {"q0_rad", "qd0_rad_s", "q1_rad", "qd1_rad_s"};

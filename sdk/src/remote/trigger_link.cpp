@@ -1,6 +1,13 @@
 // trigger_link.cpp — the trigger datagram of thesis 6.5.1 over UDP (rlw/remote/trigger_link.hpp).
 #include "rlw/remote/trigger_link.hpp"
 
+#include <sys/socket.h>
+#include <sys/uio.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
 #include <array>
 #include <charconv>
 
@@ -102,6 +109,8 @@ struct TriggerReceiver::Impl {
   std::uint64_t malformed = 0;
   std::uint64_t errors = 0;
   std::array<std::uint8_t, 2048> buffer{};
+  bool timestamps = false;  ///< the socket gives each datagram's receive time
+  std::optional<Nanoseconds> last_arrival_steady_ns;
 };
 
 TriggerReceiver::TriggerReceiver(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
@@ -118,6 +127,9 @@ Result<std::unique_ptr<TriggerReceiver>> TriggerReceiver::open(std::string_view 
   // Synchronous reads (poll) return at once; the asynchronous ones of receive() are not affected.
   if (!ec) impl->socket.non_blocking(true, ec);
   if (ec) return Error::format(ErrorKind::kIo, "cannot listen for triggers on {} port {}: {}", host, port, ec.message());
+  // The kernel's receive time of every datagram: when a trigger arrived, not when it was read.
+  const int on = 1;
+  impl->timestamps = ::setsockopt(impl->socket.native_handle(), SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) == 0;
   return std::unique_ptr<TriggerReceiver>(new TriggerReceiver(std::move(impl)));
 }
 
@@ -129,22 +141,47 @@ std::uint16_t TriggerReceiver::port() const noexcept {
 std::uint64_t TriggerReceiver::malformed() const noexcept { return impl_->malformed; }
 std::uint64_t TriggerReceiver::errors() const noexcept { return impl_->errors; }
 
+std::optional<Nanoseconds> TriggerReceiver::lastArrivalSteadyNs() const noexcept {
+  return impl_->last_arrival_steady_ns;
+}
+
 std::optional<TriggerEvent> TriggerReceiver::poll() noexcept {
   Impl& impl = *impl_;
   for (;;) {
-    asio::error_code ec;
-    udp::endpoint from;
-    const std::size_t size = impl.socket.receive_from(asio::buffer(impl.buffer), from, 0, ec);
-    if (ec == asio::error::would_block || ec == asio::error::try_again) return std::nullopt;
-    if (ec) {
-      ++impl.errors;
+    iovec data{impl.buffer.data(), impl.buffer.size()};
+    alignas(cmsghdr) std::array<char, CMSG_SPACE(sizeof(timespec))> control{};
+    msghdr message{};
+    message.msg_iov = &data;
+    message.msg_iovlen = 1;
+    message.msg_control = control.data();
+    message.msg_controllen = control.size();
+    const ssize_t size = ::recvmsg(impl.socket.native_handle(), &message, MSG_DONTWAIT);
+    if (size < 0) {
+      if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) ++impl.errors;
       return std::nullopt;
     }
     std::uint32_t major = 0;
-    if (const std::optional<TriggerEvent> t = parseTrigger(std::span<const std::uint8_t>(impl.buffer.data(), size), major)) {
-      return t;
+    const std::optional<TriggerEvent> t =
+        parseTrigger(std::span<const std::uint8_t>(impl.buffer.data(), static_cast<std::size_t>(size)), major);
+    if (!t) {
+      ++impl.malformed;
+      continue;
     }
-    ++impl.malformed;
+    impl.last_arrival_steady_ns.reset();
+    for (cmsghdr* c = CMSG_FIRSTHDR(&message); impl.timestamps && c != nullptr; c = CMSG_NXTHDR(&message, c)) {
+      if (c->cmsg_level != SOL_SOCKET || c->cmsg_type != SCM_TIMESTAMPNS) continue;
+      timespec at{};
+      std::memcpy(&at, CMSG_DATA(c), sizeof at);
+      // The receive time is on the real-time clock: carried over to the steady clock by how long ago it was.
+      const auto realtime_now = std::chrono::system_clock::now().time_since_epoch();
+      const auto steady_now = std::chrono::steady_clock::now().time_since_epoch();
+      const Nanoseconds ago_ns =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(realtime_now).count() -
+          (static_cast<Nanoseconds>(at.tv_sec) * 1'000'000'000 + static_cast<Nanoseconds>(at.tv_nsec));
+      impl.last_arrival_steady_ns =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(steady_now).count() - std::max<Nanoseconds>(0, ago_ns);
+    }
+    return t;
   }
 }
 

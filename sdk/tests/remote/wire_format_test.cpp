@@ -1,9 +1,11 @@
 // wire_format_test.cpp — the frames and the value types of the wire protocol: delimited frames in
 // pieces of any size, their problems; every value type to its message and back bit for bit; every
 // ErrorKind with its message; what read() refuses; addresses; the trigger datagram (docs/protocol.md).
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <thread>
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -398,6 +400,33 @@ TEST(TriggerDatagrams, ASensorPcPollsThemWithoutBlockingOrAllocating) {
   EXPECT_EQ((*input)->received(), 3U);
   EXPECT_EQ((*input)->malformed(), 1U);
   EXPECT_EQ((*input)->errors(), 0U);
+}
+
+// The sensor PC knows when a trigger arrived, not only when it read it: the kernel's receive time,
+// on the steady clock — after the send, before the reading, even when the datagram waited long.
+TEST(TriggerDatagrams, TheSensorPcKnowsWhenATriggerArrived) {
+  Result<std::unique_ptr<UdpTriggerInput>> input = UdpTriggerInput::open("127.0.0.1", 0);
+  ASSERT_TRUE(input.ok()) << input.error().describe();
+  Result<std::unique_ptr<UdpTriggerOutput>> output =
+      UdpTriggerOutput::open("127.0.0.1:" + std::to_string((*input)->port()));
+  ASSERT_TRUE(output.ok()) << output.error().describe();
+  const auto steadyNs = [] {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  };
+  EXPECT_FALSE((*input)->arrivalSteadyNs().has_value());
+  const Nanoseconds before_send = steadyNs();
+  (*output)->send(TriggerEvent{1, 4'000'000});
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // it waits on the socket
+  const Nanoseconds before_read = steadyNs();
+  std::optional<TriggerEvent> t;
+  for (int spin = 0; spin < 2'000'000 && !t; ++spin) t = (*input)->receive();
+  ASSERT_TRUE(t.has_value());
+  const std::optional<Nanoseconds> arrival = (*input)->arrivalSteadyNs();
+  ASSERT_TRUE(arrival.has_value()) << "SO_TIMESTAMPNS gives the datagram's receive time on Linux";
+  // The two clocks are read a few µs apart when the real-time stamp is carried over: allow 1 ms.
+  EXPECT_GE(*arrival, before_send - 1'000'000);
+  EXPECT_LT(*arrival, before_read - 20'000'000) << "the arrival, not the reading 30 ms later";
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 
 #include <optional>
 
+#include "rlw/core/units.hpp"
+
 #include "rlw/interfaces/trigger_event.hpp"
 
 namespace rlw {
@@ -21,6 +23,10 @@ class ITriggerInput {
   /// it carries. nullopt when none is waiting (the link's errors and malformed datagrams are the
   /// implementation's to count: a trigger that never arrives is accounted for by its index).
   virtual std::optional<TriggerEvent> receive() noexcept = 0;
+  /// When the trigger receive() last returned arrived, on the steady clock (ns since its epoch),
+  /// where the input knows it (a UDP socket: the kernel's receive time of the datagram); nullopt
+  /// otherwise, and then the time of the reading stands for it.
+  virtual std::optional<Nanoseconds> arrivalSteadyNs() const noexcept { return std::nullopt; }
 };
 
 }  // namespace rlw

@@ -53,6 +53,10 @@ class TriggerReceiver {
   /// Datagrams that are not triggers are skipped and counted (malformed()), errors of the socket
   /// counted (errors()).
   std::optional<TriggerEvent> poll() noexcept;
+  /// When the datagram of the trigger poll() last returned arrived, on the steady clock (ns since
+  /// its epoch): the kernel's receive time (SO_TIMESTAMPNS, taken on the real-time clock and
+  /// carried over to the steady one); nullopt where the system gives none.
+  std::optional<Nanoseconds> lastArrivalSteadyNs() const noexcept;
   std::uint64_t malformed() const noexcept;
   std::uint64_t errors() const noexcept;
 

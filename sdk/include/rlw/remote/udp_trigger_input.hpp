@@ -35,6 +35,7 @@ class UdpTriggerInput final : public ITriggerInput {
     if (t) ++received_;
     return t;
   }
+  std::optional<Nanoseconds> arrivalSteadyNs() const noexcept override { return receiver_->lastArrivalSteadyNs(); }
   std::uint16_t port() const noexcept { return receiver_->port(); }
   std::uint64_t received() const noexcept { return received_; }
   std::uint64_t malformed() const noexcept { return receiver_->malformed(); }

@@ -25,6 +25,9 @@ struct WorldStep {
     JointVector q1_rad = JointVector::Zero();     ///< at t1
     JointVector qd1_rad_s = JointVector::Zero();
     std::uint32_t triggers_sent = 0;  ///< trigger datagrams the controller sent in the cycle
+    /// Following the wall clock: the robot's scaled wall clock when it began the cycle, ns (the
+    /// triggers' cycle lateness and link are measured from it); 0 in lockstep.
+    Nanoseconds wall_ns = 0;
   };
 
   /// At most this many cycles in one step (the robot's half sends far fewer: docs/protocol.md).
