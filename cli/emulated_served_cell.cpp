@@ -13,6 +13,13 @@ TestCellConditions initialConditions(const EmulatedCellConfig& config) {
 
 Status EmulatedServedCell::WorldLink::follow(const remote::WorldStep& step) {
   const Result<Nanoseconds> now = sensor_pc_->followWorld(step);
+  if (now.ok() == failing_ && log_) {
+    log_(now.ok() ? std::string("the sensor PC's half follows the world again")
+                  : "the sensor PC's half does not follow the world (" + now.error().describe() +
+                        "): its images miss the cycles from " +
+                        std::to_string(step.cycles.empty() ? 0 : step.cycles.front().t0_ns) + " ns on");
+  }
+  failing_ = !now.ok();
   return now.ok() ? Status{} : Status(now.error());
 }
 

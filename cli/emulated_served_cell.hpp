@@ -13,7 +13,9 @@
 // gives the figures of the whole one.
 #pragma once
 
+#include <functional>
 #include <memory>
+#include <string_view>
 
 #include "rlw/controller/i_trigger_input.hpp"
 #include "rlw/controller/i_trigger_output.hpp"
@@ -34,6 +36,8 @@ class EmulatedServedCell final : public remote::ServedCell {
     ITriggerOutput* trigger_output = nullptr;        ///< kRobot: the trigger datagrams to the sensor PC
     remote::RemoteCellControl* sensor_pc = nullptr;  ///< kRobot: the sensor PC's half's world port
     ITriggerInput* trigger_input = nullptr;          ///< kSensorPc: the socket the triggers arrive on
+    /// kRobot: told when the world steps start failing and when they work again (a log line).
+    std::function<void(std::string_view)> log;
   };
 
   /// Cells made from `config` (its time_scale: 0 for lockstep, 1 for realtime — 0 for the sensor
@@ -81,15 +85,18 @@ class EmulatedServedCell final : public remote::ServedCell {
   /// The robot's half's world link: the sensor PC's half's world port.
   class WorldLink final : public IWorldLink {
    public:
-    explicit WorldLink(remote::RemoteCellControl* sensor_pc) : sensor_pc_(sensor_pc) {}
+    WorldLink(remote::RemoteCellControl* sensor_pc, std::function<void(std::string_view)> log)
+        : sensor_pc_(sensor_pc), log_(std::move(log)) {}
     Status follow(const remote::WorldStep& step) override;
 
    private:
     remote::RemoteCellControl* sensor_pc_;
+    std::function<void(std::string_view)> log_;
+    bool failing_ = false;
   };
 
   EmulatedServedCell(const EmulatedCellConfig& config, Half half, const Links& links, EmulatedTestCell cell)
-      : config_(config), half_(half), links_(links), world_(links.sensor_pc), cell_(std::move(cell)) {}
+      : config_(config), half_(half), links_(links), world_(links.sensor_pc, links.log), cell_(std::move(cell)) {}
   /// Links a fresh cell to the other half (a no-op for the whole cell); the sensor PC's half's errors.
   Status split(EmulatedTestCell& fresh);
   /// Makes `fresh` the cell: the robot's half after the sensor PC's half has made the same one by

@@ -227,6 +227,7 @@ int runRobotHalf(const Arguments& args, Io& io, const EmulatedCellConfig& config
   EmulatedServedCell::Links links;
   links.trigger_output = triggers->get();
   links.sensor_pc = &sensor_pc;
+  links.log = options.log;
   Result<std::unique_ptr<EmulatedServedCell>> served =
       EmulatedServedCell::create(config, EmulatedServedCell::Half::kRobot, links);
   if (!served.ok()) {

@@ -183,6 +183,32 @@ TEST(Serve, TheRobotsHalfRefusesASensorPcsHalfOfAnotherCell) {
   EXPECT_NE(nobody.err.find("127.0.0.1:" + std::to_string(world_port)), std::string::npos) << nobody.err;
 }
 
+// A sensor PC's half that goes away: the robot's half says so once, goes on (a controller does not
+// stop for its sensor PC), counts every world step that failed and still stops cleanly.
+TEST(Serve, TheRobotsHalfOutlivesItsSensorPcAndSaysSo) {
+  ServeProcess sensor_pc({"--cell", "emulator", "--sensor-only", "--time", "realtime", "--sensor-port", "0",
+                          "--world-port", "0", "--trigger-port", "0"});
+  const int world_port = sensor_pc.servingPort("world port ");
+  const int trigger_port = sensor_pc.servingPort("trigger port ");
+  ASSERT_GT(world_port, 0) << sensor_pc.err();
+  ServeProcess robot({"--cell", "emulator", "--robot-only", "--time", "realtime", "--robot-port", "0", "--world",
+                      "tcp://127.0.0.1:" + std::to_string(world_port), "--trigger-udp",
+                      "127.0.0.1:" + std::to_string(trigger_port)});
+  ASSERT_GT(robot.servingPort("on robot port "), 0) << robot.err();
+  std::this_thread::sleep_for(100ms);  // real time: a world step every cycle
+  EXPECT_EQ(sensor_pc.terminate(), 0) << sensor_pc.err();
+  ASSERT_TRUE(robot.waitForErr("the sensor PC's half does not follow the world")) << robot.err();
+  std::this_thread::sleep_for(50ms);
+  EXPECT_EQ(robot.terminate(), 0) << robot.err();
+  const std::string err = robot.err();
+  const std::size_t first = err.find("does not follow the world");
+  EXPECT_EQ(err.find("does not follow the world", first + 1), std::string::npos) << "said once: " << err;
+  const google::protobuf::Struct summary = parseJson(robot.out());
+  EXPECT_GT(field(summary, "world_steps_failed"), 5.0);
+  EXPECT_NE(summary.fields().at("world_error").string_value().find("disconnected"), std::string::npos)
+      << robot.out();
+}
+
 TEST(Serve, SigtermBringsAMovingRobotToRestBeforeTheServerStops) {
   ServeProcess server({"--cell", "emulator", "--robot-port", "0", "--sensor-port", "0", "--time", "realtime"});
   ASSERT_TRUE(server.waitUntilServing()) << server.err();
