@@ -376,7 +376,8 @@ const Command kServeCommand = {
     "SIGTERM the robot is brought to rest and its power switched off, then\n"
     "{\"cell\",\"time\",\"robot_port\",\"sensor_port\",\"connections\",\"requests\",\"protocol_errors\",\n"
     "\"stream_entries_dropped\",\"cpu_s\"} is printed on standard output (a half says \"half\", its own ports\n"
-    "and its side of the link: triggers and failed world steps). Exit code 2 for a wrong\n"
+    "and its side of the link: triggers and failed world steps; the sensor PC's half also the delay\n"
+    "its images really had and, in real time, the triggers' way). Exit code 2 for a wrong\n"
     "command line, 1 when a port cannot be opened.",
     serve_command::kOptions,
     serve_command::run,
