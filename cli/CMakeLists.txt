@@ -21,4 +21,9 @@ endif()
 if(RLW_BUILD_TESTS AND NOT RLW_SANITIZE)
   add_test(NAME rlw_soak COMMAND rlw soak --simulated-s 600)
   set_tests_properties(rlw_soak PROPERTIES TIMEOUT 600 COST 30)
+  # Every check of every profile, the Repeats too, against the cell in two processes (the sanitizer
+  # build compares all but the Repeats figure by figure: Serve.TheWholeSuite…InTwoProcesses…).
+  add_test(NAME rlw_conformance_two_processes
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/conformance-two-processes.sh $<TARGET_FILE:rlw>)
+  set_tests_properties(rlw_conformance_two_processes PROPERTIES TIMEOUT 600 COST 40)
 endif()
