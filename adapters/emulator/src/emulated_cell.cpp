@@ -108,7 +108,9 @@ void EmulatedCell::step() noexcept {
     sensor_->step(t_start_ns, t_end_ns, at_start, at_end, robot_->cycleTriggers(), {});
     return;
   }
-  receiveRouted(robot_->cycleTriggers().size(), t_end_ns, cycle_wall_ns);
+  // The wait is on the real link: the steady clock, whatever wall clock the simulation follows.
+  receiveRouted(robot_->cycleTriggers().size(), t_end_ns, cycle_wall_ns,
+                std::chrono::steady_clock::now() + std::chrono::nanoseconds(kRouteWaitNs));
   // In lockstep the model times the datagram's way; following the wall clock, the reading does.
   const std::span<const Nanoseconds> arrivals =
       clock_.timeScale() > 0.0 ? std::span<const Nanoseconds>(routed_at_ns_) : std::span<const Nanoseconds>();
@@ -179,8 +181,11 @@ Result<Nanoseconds> EmulatedCell::followWorld(const remote::WorldStep& step) {
   }
   follow_scale_ = step.time_scale;
   follow_wall_start_ns_ = step.wall_start_ns;
+  // One wait for the whole step: the datagrams of its cycles were sent before it, and a step that
+  // announces triggers that never come holds the sensor PC up kRouteWaitNs at most, not per cycle.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::nanoseconds(kRouteWaitNs);
   for (const remote::WorldStep::Cycle& c : step.cycles) {
-    receiveRouted(c.triggers_sent, c.t1_ns, routeTimed() ? c.wall_ns : 0);
+    receiveRouted(c.triggers_sent, c.t1_ns, routeTimed() ? c.wall_ns : 0, deadline);
     const std::span<const Nanoseconds> arrivals =
         routeTimed() ? std::span<const Nanoseconds>(routed_at_ns_) : std::span<const Nanoseconds>();
     sensor_->step(c.t0_ns, c.t1_ns, {c.q0_rad, c.qd0_rad_s}, {c.q1_rad, c.qd1_rad_s}, routed_, arrivals);
@@ -226,14 +231,13 @@ TriggerRouteCounters::Spread EmulatedCell::SpreadSums::spread() const noexcept {
   return s;
 }
 
-void EmulatedCell::receiveRouted(std::size_t sent, Nanoseconds t_end_ns, Nanoseconds cycle_wall_ns) noexcept {
+void EmulatedCell::receiveRouted(std::size_t sent, Nanoseconds t_end_ns, Nanoseconds cycle_wall_ns,
+                                 std::chrono::steady_clock::time_point deadline) noexcept {
   routed_.clear();
   routed_at_ns_.clear();
   route_counters_.sent += sent;
   awaited_ += sent;
   const bool timed = routeTimed();
-  // The wait is on the real link: the steady clock, whatever wall clock the simulation follows.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::nanoseconds(kRouteWaitNs);
   // Reads until the cycle's triggers have been read (what is on the socket beyond them is the later
   // cycles' — the sensor PC's half reads a world step's cycles one after the other), or, waiting,
   // up to the deadline; those not read by then are missing. A straggler — a trigger of a cycle that

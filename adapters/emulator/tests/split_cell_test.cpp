@@ -2,6 +2,8 @@
 // processes"): the robot's half sends its world and its triggers, the sensor PC's half follows
 // them and gives the whole cell's results bit for bit, keeps the robot's time, refuses a world
 // that is not its own or out of step without stepping, and neither half's cycle allocates.
+#include <chrono>
+
 #include <gtest/gtest.h>
 
 #include "allocation_counter.hpp"
@@ -159,6 +161,30 @@ TEST(SplitCell, TheSensorPcsHalfRefusesAWorldNotItsOwnOrOutOfStep) {
   const Status follow = makeCell(realtime)->followWorldFrom(split.triggers);
   ASSERT_FALSE(follow.ok());
   EXPECT_EQ(follow.error().kind(), ErrorKind::kRefused);
+}
+
+// A world step that announces triggers which never come holds the sensor PC's half up once, not per
+// cycle: 32 cycles of one lost trigger each are all missing after one wait of kRouteWaitNs (a wait
+// per cycle would be 6.4 s; the bound is half that, for a loaded machine).
+TEST(SplitCell, TriggersThatNeverComeAreWaitedForOncePerStep) {
+  SplitCell split(EmulatedCellConfig::defaults());
+  remote::WorldStep step;
+  step.cell_key = split.sensor_pc->worldKey();
+  for (int i = 0; i < 32; ++i) {
+    remote::WorldStep::Cycle& c = step.cycles.emplace_back();
+    c.t0_ns = i * kCycleNs;
+    c.t1_ns = (i + 1) * kCycleNs;
+    c.triggers_sent = 1;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_TRUE(split.sensor_pc->followWorld(step).ok());
+  const auto waited = std::chrono::steady_clock::now() - start;
+  EXPECT_GE(waited, std::chrono::nanoseconds(EmulatedCell::kRouteWaitNs));
+  EXPECT_LT(waited, std::chrono::nanoseconds(16 * EmulatedCell::kRouteWaitNs));
+  const TriggerRouteCounters route = split.sensor_pc->triggerRouteCounters();
+  EXPECT_EQ(route.sent, 32U);
+  EXPECT_EQ(route.missing, 32U);
+  EXPECT_EQ(split.sensor_pc->now(), 32 * kCycleNs);
 }
 
 // A sensor PC's half that is gone or refuses: every failed world step is counted with its error,

@@ -18,6 +18,7 @@
 // is the same, at every time_scale.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -106,7 +107,8 @@ class EmulatedCell final : public IClock {
   /// `input` must outlive the cell; datagrams waiting on it are dropped.
   Status followWorldFrom(ITriggerInput& input);
   /// Steps the sensor PC's half through the robot's cycles: for each, the triggers sent in it are
-  /// read from the input (waited for up to kRouteWaitNs of real time, then missing), and the sensor
+  /// read from the input (waited for up to kRouteWaitNs of real time for the whole step, then
+  /// missing), and the sensor
   /// takes its images at the actual pose from the cycle's link states. Returns the controller time
   /// after them. kRefused when the cell is not the sensor PC's half; kInvalidArgument, with nothing
   /// stepped, for another cell's key or cycles that are not one cycle long each, one after the
@@ -152,8 +154,10 @@ class EmulatedCell final : public IClock {
   /// One controller cycle of every part.
   void step() noexcept;
   /// The triggers of a cycle through the route: into routed_ (and their readings, routed_at_ns_);
-  /// `t_end_ns`: the cycle's end; `cycle_wall_ns`: the scaled wall clock when the cycle began.
-  void receiveRouted(std::size_t sent, Nanoseconds t_end_ns, Nanoseconds cycle_wall_ns) noexcept;
+  /// `t_end_ns`: the cycle's end; `cycle_wall_ns`: the scaled wall clock when the cycle began;
+  /// `deadline`: how long to wait for triggers not yet read (the steady clock).
+  void receiveRouted(std::size_t sent, Nanoseconds t_end_ns, Nanoseconds cycle_wall_ns,
+                     std::chrono::steady_clock::time_point deadline) noexcept;
   /// The scaled wall clock of the route's readings: the cell's, or the robot's half's when following.
   Nanoseconds routeWallNs() noexcept;
   bool routeTimed() const noexcept;
