@@ -3,7 +3,7 @@
 # Included before any target is made, since targets take these settings when they are created.
 
 option(RLW_UNITY_BUILD "Compile each target in unity chunks (headers parsed and templates instantiated once per chunk)" ON)
-set(RLW_UNITY_BATCH_SIZE 8 CACHE STRING "Source files per unity chunk")
+set(RLW_UNITY_BATCH_SIZE 16 CACHE STRING "Source files per unity chunk (docs/performance.md, \"CI time\": 16 took 10 % less compiler time than 8)")
 option(RLW_USE_CCACHE "Use ccache as the compiler launcher when it is installed" ON)
 set(RLW_LINKER "auto" CACHE STRING "Linker: auto (mold, lld, then the default), mold, lld, bfd or default")
 
