@@ -20,6 +20,10 @@ Status EmulatedServedCell::WorldLink::follow(const remote::WorldStep& step) {
                         std::to_string(step.cycles.empty() ? 0 : step.cycles.front().t0_ns) + " ns on");
   }
   failing_ = !now.ok();
+  if (!now.ok()) {
+    ++failed_;
+    last_error_ = now.error().describe();
+  }
   return now.ok() ? Status{} : Status(now.error());
 }
 
@@ -69,8 +73,24 @@ Status EmulatedServedCell::adopt(Result<EmulatedTestCell> fresh, Forward forward
     if (const Status s = forward(*links_.sensor_pc); !s.ok()) return s;
   }
   if (const Status s = split(*fresh); !s.ok()) return s;
+  if (half_ == Half::kSensorPc) {
+    const TriggerRouteCounters c = cell_.cell().triggerRouteCounters();
+    earlier_route_.sent += c.sent;
+    earlier_route_.received += c.received;
+    earlier_route_.missing += c.missing;
+    earlier_route_.foreign += c.foreign;
+  }
   cell_ = std::move(*fresh);
   return {};
+}
+
+TriggerRouteCounters EmulatedServedCell::triggerRoute() {
+  TriggerRouteCounters c = cell_.cell().triggerRouteCounters();  // the spreads: this cell's
+  c.sent += earlier_route_.sent;
+  c.received += earlier_route_.received;
+  c.missing += earlier_route_.missing;
+  c.foreign += earlier_route_.foreign;
+  return c;
 }
 
 Status EmulatedServedCell::reset(const remote::CellSetup& setup) {

@@ -15,6 +15,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <string_view>
 
 #include "rlw/controller/i_trigger_input.hpp"
@@ -80,6 +81,12 @@ class EmulatedServedCell final : public remote::ServedCell {
   Result<Nanoseconds> followWorld(const remote::WorldStep& step) override;
 
   EmulatedCell& cell() noexcept { return cell_.cell(); }
+  /// The robot's half: the world steps that failed since it was made, over every cell, and the
+  /// last one's error.
+  std::uint64_t worldStepsFailed() const noexcept { return world_.failed(); }
+  const std::string& lastWorldError() const noexcept { return world_.lastError(); }
+  /// The sensor PC's half: the route's counters summed over every cell it has made.
+  TriggerRouteCounters triggerRoute();
 
  private:
   /// The robot's half's world link: the sensor PC's half's world port.
@@ -88,11 +95,15 @@ class EmulatedServedCell final : public remote::ServedCell {
     WorldLink(remote::RemoteCellControl* sensor_pc, std::function<void(std::string_view)> log)
         : sensor_pc_(sensor_pc), log_(std::move(log)) {}
     Status follow(const remote::WorldStep& step) override;
+    std::uint64_t failed() const noexcept { return failed_; }
+    const std::string& lastError() const noexcept { return last_error_; }
 
    private:
     remote::RemoteCellControl* sensor_pc_;
     std::function<void(std::string_view)> log_;
     bool failing_ = false;
+    std::uint64_t failed_ = 0;
+    std::string last_error_;
   };
 
   EmulatedServedCell(const EmulatedCellConfig& config, Half half, const Links& links, EmulatedTestCell cell)
@@ -109,6 +120,7 @@ class EmulatedServedCell final : public remote::ServedCell {
   Links links_;
   WorldLink world_;
   EmulatedTestCell cell_;
+  TriggerRouteCounters earlier_route_;  ///< the sensor PC's half: the counts of the cells before
 };
 
 }  // namespace rlw::cli

@@ -6,7 +6,7 @@
 // sensor PC's (the sensor port, the trigger socket, the world port). One line per connection,
 // handshake and fault on standard error; on SIGINT or SIGTERM the robot is brought to rest, its
 // power switched off, and a JSON summary printed on standard output.
-#include <atomic>
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
@@ -112,11 +112,17 @@ constexpr OptionRule kRules[] = {
     {OptionRule::Kind::kAtMostOne, "sensor-only", "record-dir"},
 };
 
-// The robot's half keeps its world connection alive while its host is idle: a heartbeat every second.
+// The robot's half keeps its world connection alive while its host is idle: a heartbeat three
+// times per heartbeat timeout of the sensor PC's half (at most every second).
 class WorldKeepAlive {
  public:
   explicit WorldKeepAlive(std::shared_ptr<remote::Connection> connection)
-      : connection_(std::move(connection)), thread_([this] { run(); }) {}
+      : connection_(std::move(connection)),
+        every_(connection_->session().heartbeat_timeout.count() > 0
+                   ? std::clamp(connection_->session().heartbeat_timeout / 3, std::chrono::milliseconds(1),
+                                std::chrono::milliseconds(1000))
+                   : std::chrono::milliseconds(1000)),
+        thread_([this] { run(); }) {}
   ~WorldKeepAlive() {
     {
       const std::lock_guard lock(mutex_);
@@ -131,13 +137,14 @@ class WorldKeepAlive {
  private:
   void run() {
     std::unique_lock lock(mutex_);
-    while (!wake_.wait_for(lock, std::chrono::seconds(1), [this] { return stop_; })) {
+    while (!wake_.wait_for(lock, every_, [this] { return stop_; })) {
       lock.unlock();
       (void)connection_->heartbeat();
       lock.lock();
     }
   }
   std::shared_ptr<remote::Connection> connection_;
+  std::chrono::milliseconds every_;
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;
@@ -183,7 +190,7 @@ int runSensorPc(const Arguments& args, Io& io, EmulatedCellConfig config, const 
          << *sensor << ", world port " << *world << " and trigger port " << (*triggers)->port() << std::endl;
   (*server)->run();
 
-  const TriggerRouteCounters route = (*served)->cell().triggerRouteCounters();
+  const TriggerRouteCounters route = (*served)->triggerRoute();
   JsonWriter w;
   w.beginObject();
   w.key("cell").value("emulator");
@@ -194,6 +201,7 @@ int runSensorPc(const Arguments& args, Io& io, EmulatedCellConfig config, const 
   w.key("trigger_port").value(static_cast<std::uint64_t>((*triggers)->port()));
   w.key("triggers_received").value((*triggers)->received());
   w.key("triggers_missing").value(route.missing);
+  w.key("datagrams_foreign").value(route.foreign);
   // The delay the last images really had (the sensor's truth) and the triggers' way, timed in real time.
   writeRealisedDelay(w, (*served)->cell().acquisitions());
   writeTriggerLink(w, route, time == "realtime");
@@ -249,7 +257,7 @@ int runRobotHalf(const Arguments& args, Io& io, const EmulatedCellConfig& config
     (*server)->run();
   }
 
-  const EmulatedCell& cell = (*served)->cell();
+  const EmulatedServedCell& cell = **served;
   JsonWriter w;
   w.beginObject();
   w.key("cell").value("emulator");
@@ -258,8 +266,8 @@ int runRobotHalf(const Arguments& args, Io& io, const EmulatedCellConfig& config
   w.key("robot_port").value(static_cast<std::uint64_t>(*robot));
   w.key("world").value(world_address);
   w.key("triggers_sent").value((*triggers)->sent());
-  w.key("world_steps_failed").value(static_cast<std::uint64_t>(cell.worldLinkFailures()));
-  if (cell.worldLinkFailures() > 0) w.key("world_error").value(cell.lastWorldLinkError());
+  w.key("world_steps_failed").value(cell.worldStepsFailed());
+  if (cell.worldStepsFailed() > 0) w.key("world_error").value(cell.lastWorldError());
   writeServerStats(w, (*server)->stats());
   w.endObject();
   return printLine(io, w.str()) ? kExitOk : kExitFailed;

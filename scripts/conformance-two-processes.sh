@@ -54,8 +54,15 @@ wait "$robot" || status=$?
 kill "$sensor_pc"
 wait "$sensor_pc" || status=$?
 cat "$work/robot.out" "$work/sensor-pc.out"
-if ! grep -q '"world_steps_failed":0' "$work/robot.out" || ! grep -q '"triggers_missing":0' "$work/sensor-pc.out"; then
-  echo "a world step failed or a trigger is missing:" >&2
+# A number of a half's summary.
+figure() {  # summary, key
+  sed -E "s/.*\"$2\":([0-9]+).*/\1/" "$1"
+}
+sent=$(figure "$work/robot.out" triggers_sent)
+received=$(figure "$work/sensor-pc.out" triggers_received)
+if [ "$(figure "$work/robot.out" world_steps_failed)" != 0 ] || [ "$(figure "$work/sensor-pc.out" triggers_missing)" != 0 ] ||
+   [ "$sent" != "$received" ] || [ "$sent" -lt 10000 ]; then
+  echo "a world step failed, a trigger is missing, or the sensor PC received $received of $sent triggers:" >&2
   cat "$work/robot.err" "$work/sensor-pc.err" >&2
   status=1
 fi

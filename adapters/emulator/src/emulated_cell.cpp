@@ -69,6 +69,7 @@ void EmulatedCell::flushWorld() {
   if (world_ == nullptr || world_step_.cycles.empty()) return;
   const Status sent = world_->follow(world_step_);
   world_step_.cycles.clear();
+  world_step_triggers_ = 0;
   if (!sent.ok()) {
     ++world_failures_;
     world_error_ = sent.error().describe();
@@ -101,7 +102,13 @@ void EmulatedCell::step() noexcept {
     c.qd1_rad_s = at_end.qd_rad_s;
     c.triggers_sent = static_cast<std::uint32_t>(robot_->cycleTriggers().size());
     c.wall_ns = cycle_wall_ns;
-    if (clock_.timeScale() > 0.0 || world_step_.cycles.size() >= kWorldBatchCycles) flushWorld();
+    world_step_triggers_ += c.triggers_sent;
+    // Following the wall clock every cycle; in lockstep before the sensor PC's socket could hold
+    // more datagrams than it keeps.
+    if (clock_.timeScale() > 0.0 || world_step_.cycles.size() >= kWorldBatchCycles ||
+        world_step_triggers_ >= kWorldBatchTriggers) {
+      flushWorld();
+    }
     return;
   }
   if (route_input_ == nullptr) {
@@ -150,6 +157,7 @@ Status EmulatedCell::followWorldFrom(ITriggerInput& input) {
   while (input.receive()) {
   }
   route_input_ = &input;
+  lookahead_.reset();
   follower_ = true;
   return {};
 }
@@ -162,6 +170,17 @@ Result<Nanoseconds> EmulatedCell::followWorld(const remote::WorldStep& step) {
     return Error::format(ErrorKind::kInvalidArgument,
                          "another cell: the robot's half is {}, this sensor PC's half {}",
                          step.cell_key, world_key_);
+  }
+  // Following the wall clock, the robot's time base must be this machine's steady clock (the two
+  // halves run on one machine): its start no later than now and no more than 2^50 ns (13 days) ago.
+  constexpr Nanoseconds kLongestRunNs = Nanoseconds{1} << 50;
+  const Nanoseconds steady_now_ns = clock_.wallNowNs();
+  if (step.time_scale > 0.0 &&
+      (step.wall_start_ns > steady_now_ns || steady_now_ns - step.wall_start_ns > kLongestRunNs)) {
+    return Error::format(ErrorKind::kInvalidArgument,
+                         "the robot's half started at {} ns of the steady clock, this machine's is at {} ns: "
+                         "in real time both halves run on one machine",
+                         step.wall_start_ns, steady_now_ns);
   }
   const Nanoseconds cycle_ns = clock_.cycleNs();
   const std::size_t per_cycle = triggersPerCycle(config_);
@@ -181,6 +200,7 @@ Result<Nanoseconds> EmulatedCell::followWorld(const remote::WorldStep& step) {
   }
   follow_scale_ = step.time_scale;
   follow_wall_start_ns_ = step.wall_start_ns;
+  follow_step_end_ns_ = step.cycles.empty() ? clock_.now() : step.cycles.back().t1_ns;
   // One wait for the whole step: the datagrams of its cycles were sent before it, and a step that
   // announces triggers that never come holds the sensor PC up kRouteWaitNs at most, not per cycle.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::nanoseconds(kRouteWaitNs);
@@ -243,7 +263,34 @@ void EmulatedCell::receiveRouted(std::size_t sent, Nanoseconds t_end_ns, Nanosec
   // up to the deadline; those not read by then are missing. A straggler — a trigger of a cycle that
   // gave up on it, sent before that cycle's end — goes to the sensor with this cycle's triggers.
   while (routed_.size() < routed_.capacity() && awaited_ > 0) {
-    const std::optional<TriggerEvent> trigger = route_input_->receive();
+    std::optional<TriggerEvent> trigger;
+    std::optional<Nanoseconds> arrival;
+    if (lookahead_) {
+      trigger = lookahead_;
+      arrival = lookahead_arrival_ns_;
+      lookahead_.reset();
+    } else {
+      trigger = route_input_->receive();
+      if (trigger && follower_) arrival = route_input_->arrivalSteadyNs();
+    }
+    if (trigger && follower_) {
+      // The sensor PC's half holds a whole step's datagrams: one sent after this cycle is a later
+      // cycle's, and then this cycle's own were lost (the link keeps their order); one that no
+      // cycle of the step sent is not the controller's.
+      if (trigger->t_ns < 0 || trigger->t_ns >= follow_step_end_ns_) {
+        ++route_counters_.foreign;
+        continue;
+      }
+      if (trigger->t_ns >= t_end_ns) {
+        lookahead_ = trigger;
+        lookahead_arrival_ns_ = arrival;
+        route_counters_.missing += awaited_;
+        stragglers_ += awaited_;
+        straggler_before_ns_ = t_end_ns;
+        awaited_ = 0;
+        break;
+      }
+    }
     if (!trigger) {
       if (std::chrono::steady_clock::now() >= deadline) {
         route_counters_.missing += awaited_;
@@ -257,7 +304,6 @@ void EmulatedCell::receiveRouted(std::size_t sent, Nanoseconds t_end_ns, Nanosec
     }
     // The sensor PC's half times a trigger by its datagram's arrival where the socket knows it (it
     // reads a cycle's datagrams only once the cycle's world step has come).
-    const std::optional<Nanoseconds> arrival = follower_ ? route_input_->arrivalSteadyNs() : std::nullopt;
     const Nanoseconds at_ns = !timed ? 0
                               : arrival ? static_cast<Nanoseconds>(std::llround(
                                               static_cast<double>(*arrival - follow_wall_start_ns_) * follow_scale_))

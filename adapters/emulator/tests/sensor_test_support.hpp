@@ -20,6 +20,10 @@ class MemoryTriggerLink final : public ITriggerOutput, public ITriggerInput {
   explicit MemoryTriggerLink(std::optional<std::uint64_t> lose = std::nullopt) : lose_(lose) {}
   void send(const TriggerEvent& trigger) noexcept override {
     if (lose_ && trigger.index == *lose_) return;
+    if (size_ == ring_.size()) {
+      ++dropped;  // as a socket whose buffer is full
+      return;
+    }
     ring_[(head_ + size_++) % ring_.size()] = trigger;
   }
   std::optional<TriggerEvent> receive() noexcept override {
@@ -29,10 +33,11 @@ class MemoryTriggerLink final : public ITriggerOutput, public ITriggerInput {
     --size_;
     return t;
   }
+  std::size_t dropped = 0;
 
  private:
   std::optional<std::uint64_t> lose_;
-  std::array<TriggerEvent, 64> ring_{};
+  std::array<TriggerEvent, 128> ring_{};
   std::size_t head_ = 0;
   std::size_t size_ = 0;
 };

@@ -3,6 +3,7 @@
 // them and gives the whole cell's results bit for bit, keeps the robot's time, refuses a world
 // that is not its own or out of step without stepping, and neither half's cycle allocates.
 #include <chrono>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -90,6 +91,34 @@ TEST(SplitCell, TheSensorPcsHalfGivesTheWholeCellsResultsBitForBit) {
   }
 }
 
+// A datagram lost on the link: the sensor PC's half, holding the step's later datagrams already,
+// counts it missing when the next cycle's comes first and gives every other trigger to its own
+// cycle — the results of the whole cell with the same loss on its route, bit for bit; a datagram
+// no cycle of the step sent (a time before 0, or after the step) is dropped and counted.
+TEST(SplitCell, ALostDatagramIsMissingAndAForeignOneDroppedEveryOtherKeepsItsCycle) {
+  EmulatedCellConfig config;
+  config.seed = 5;
+  auto whole = makeCell(config);
+  MemoryTriggerLink whole_link(10);
+  whole->routeTriggers(whole_link, whole_link);
+  moveSensorOverSeam(*whole);
+  const SensorRun a = runSensor(*whole, 200.0, 300'000'000);
+
+  SplitCell split(config);
+  split.triggers = MemoryTriggerLink(10);
+  moveSensorOverSeam(*split.robot);
+  split.triggers.send(TriggerEvent{900, -4'000'000});
+  split.triggers.send(TriggerEvent{901, std::numeric_limits<Nanoseconds>::max()});
+  const SensorRun b = runSensor(*split.robot, 200.0, 300'000'000, SensorMode::kTriggered, split.sensor_pc.get());
+  ASSERT_GT(a.results.size(), 50U);
+  expectSameRun(a, b);
+  const TriggerRouteCounters route = split.sensor_pc->triggerRouteCounters();
+  EXPECT_EQ(route.missing, 1U);
+  EXPECT_EQ(whole->triggerRouteCounters().missing, 1U);
+  EXPECT_EQ(route.foreign, 2U);
+  EXPECT_EQ(split.triggers.dropped, 0U);
+}
+
 // Whenever the robot's half answers, the sensor PC's half has its time: a sleep ends with a world
 // step, and a cycle that sends no trigger still reaches it.
 TEST(SplitCell, TheSensorPcsHalfHasTheRobotsTimeWheneverTheRobotAnswers) {
@@ -152,6 +181,12 @@ TEST(SplitCell, TheSensorPcsHalfRefusesAWorldNotItsOwnOrOutOfStep) {
   burst.cycles[0].t1_ns = kCycleNs;
   burst.cycles[0].triggers_sent = 100;
   expectRefused(burst, ErrorKind::kInvalidArgument, "a cycle sends at most");
+
+  remote::WorldStep elsewhere = burst;  // real time on another machine's steady clock
+  elsewhere.cycles[0].triggers_sent = 0;
+  elsewhere.time_scale = 1.0;
+  elsewhere.wall_start_ns = steadyWallClock().now() + 3'600'000'000'000;
+  expectRefused(elsewhere, ErrorKind::kInvalidArgument, "both halves run on one machine");
 
   const Status sleep = split.sensor_pc->sleepUntil(kCycleNs);
   ASSERT_FALSE(sleep.ok());

@@ -380,9 +380,16 @@ Status read(const wire::CellFollowWorldRequest& in, WorldStep& out) {
     return Error::format(ErrorKind::kInvalidArgument, "cell_follow_world has {} cycles: at most {} are allowed",
                          in.cycles_size(), WorldStep::kMaxCycles);
   }
-  if (!(in.time_scale() >= 0.0)) {
+  if (!(in.time_scale() >= 0.0 && in.time_scale() <= 1000.0)) {
     return Error::format(ErrorKind::kInvalidArgument,
-                         "cell_follow_world.time_scale {}: give 0 (lockstep) or a positive scale", in.time_scale());
+                         "cell_follow_world.time_scale {}: give 0 (lockstep) or a positive scale up to 1000",
+                         in.time_scale());
+  }
+  // Times on the steady clock, not before its epoch and far from overflowing what is added to them.
+  constexpr std::int64_t kLatestNs = std::int64_t{1} << 60;
+  if (in.wall_start_ns() < 0 || in.wall_start_ns() > kLatestNs) {
+    return Error::format(ErrorKind::kInvalidArgument, "cell_follow_world.wall_start_ns {} is outside [0, 2^60]",
+                         in.wall_start_ns());
   }
   WorldStep step;
   step.cell_key = in.cell_key();
@@ -392,6 +399,10 @@ Status read(const wire::CellFollowWorldRequest& in, WorldStep& out) {
   for (int i = 0; i < in.cycles_size(); ++i) {
     const wire::WorldCycle& w = in.cycles(i);
     WorldStep::Cycle& c = step.cycles[static_cast<std::size_t>(i)];
+    if (w.wall_ns() < 0 || w.wall_ns() > kLatestNs) {
+      return Error::format(ErrorKind::kInvalidArgument, "cell_follow_world.cycles[{}].wall_ns {} is outside [0, 2^60]",
+                           i, w.wall_ns());
+    }
     if (w.t1_ns() <= w.t0_ns()) {
       return Error::format(ErrorKind::kInvalidArgument,
                            "cell_follow_world.cycles[{}] ends at {} ns, not after its start {} ns", i, w.t1_ns(),

@@ -85,8 +85,10 @@ class EmulatedCell final : public IClock {
 
   // A cell split over two processes (docs/emulator.md, "A cell in two processes"): the robot's half
   // (`rlw serve --robot-only`) and the sensor PC's half (`--sensor-only`), each a cell made alike.
-  /// At most this many cycles go in one world step in lockstep.
+  /// At most this many cycles go in one world step in lockstep, and a step goes as soon as its
+  /// cycles have sent this many triggers (fewer datagrams than a socket keeps unread).
   static constexpr std::size_t kWorldBatchCycles = 32;
+  static constexpr std::size_t kWorldBatchTriggers = 48;
   /// What the cell is — arm, seeds, cycle, the sensor's timing and faults —: two cells made alike
   /// have the same key, and the sensor PC's half follows only the world of its own key.
   const std::string& worldKey() const noexcept { return world_key_; }
@@ -198,11 +200,15 @@ class EmulatedCell final : public IClock {
   std::string world_key_;
   IWorldLink* world_ = nullptr;    ///< the robot's half: where its cycles go
   remote::WorldStep world_step_;   ///< the cycles not yet sent (reserved once)
+  std::size_t world_step_triggers_ = 0;  ///< the triggers they sent
   std::size_t world_failures_ = 0;
   std::string world_error_;
   bool follower_ = false;          ///< the sensor PC's half
   double follow_scale_ = 0.0;      ///< the robot's half's time base (WorldStep)
   Nanoseconds follow_wall_start_ns_ = 0;
+  Nanoseconds follow_step_end_ns_ = 0;   ///< the end of the world step being followed
+  std::optional<TriggerEvent> lookahead_;  ///< a later cycle's trigger, read early
+  std::optional<Nanoseconds> lookahead_arrival_ns_;
 };
 
 }  // namespace rlw

@@ -21,8 +21,12 @@ struct TriggerRouteCounters {
   std::uint64_t sent = 0;      ///< triggers the controller runtime sent through the route's output
   std::uint64_t received = 0;  ///< triggers read from its input
   /// Triggers not read within EmulatedCell::kRouteWaitNs of real time after the cycle that sent
-  /// them (lost on the link; one that arrives later is still taken, and counted in `received`).
+  /// them, or known lost because a later cycle's came first (lost on the link; one that arrives
+  /// later is still taken, and counted in `received`).
   std::uint64_t missing = 0;
+  /// Datagrams read that no cycle sent (the sensor PC's half of a split cell: a trigger time
+  /// before 0 or after the world step it follows): dropped.
+  std::uint64_t foreign = 0;
   /// At a positive time_scale, on the cell's scaled wall clock: from t_T (the trigger's controller
   /// time) to its reading by the sensor PC — the sum of the two below. At time_scale 0 the cell's
   /// model of the datagram's way stands instead, and these are 0.
