@@ -841,6 +841,15 @@ TEST(ServerCore, AWorldStepIsTheOwnersAndIsCheckedBeforeTheCellSeesIt) {
   wire::Request negative = worldStep(1);
   negative.mutable_cell_follow_world()->set_time_scale(-1.0);
   refused(negative, "time_scale -1");
+  wire::Request fast = worldStep(1);
+  fast.mutable_cell_follow_world()->set_time_scale(2000.0);
+  refused(fast, "up to 1000");
+  wire::Request before = worldStep(1);
+  before.mutable_cell_follow_world()->set_wall_start_ns(-1);
+  refused(before, "wall_start_ns -1 is outside [0, 2^60]");
+  wire::Request late = worldStep(2);
+  late.mutable_cell_follow_world()->mutable_cycles(1)->set_wall_ns(std::numeric_limits<std::int64_t>::max());
+  refused(late, "cycles[1].wall_ns");
   wire::Request nan = worldStep(2);
   nan.mutable_cell_follow_world()->mutable_cycles(1)->set_q1_rad(2, std::nan(""));
   refused(nan, "q1_rad");
