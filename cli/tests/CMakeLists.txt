@@ -15,11 +15,11 @@ add_dependencies(rlw_tool_tests rlw)
 # every profile once over the wire, beside it (Serve.TheWholeSuite…, compared with it). Those tests
 # share the one in-process run, so they run in one process of their own, not split by the shards.
 set(RLW_TOOL_CONFORMANCE_TESTS Conformance.*:Serve.TheWholeSuite*)
-rlw_add_gtest(NAME rlw_tool_tests TARGET rlw_tool_tests SHARDS 2 COST 80 TIMEOUT 900
+rlw_add_gtest(NAME rlw_tool_tests TARGET rlw_tool_tests SHARDS 2 COST 30 TIMEOUT 900
               FILTER -remote/*:emulator/*:HostileProcess.*:${RLW_TOOL_CONFORMANCE_TESTS})
-rlw_add_gtest(NAME rlw_tool_conformance_tests TARGET rlw_tool_tests COST 90 TIMEOUT 900
+rlw_add_gtest(NAME rlw_tool_conformance_tests TARGET rlw_tool_tests COST 120 TIMEOUT 900
               FILTER ${RLW_TOOL_CONFORMANCE_TESTS})
 # The tests that measure a child's peak memory run in a process of their own: on Linux a child's
 # ru_maxrss includes what it had resident before its exec, a copy of its parent's — small here,
 # hundreds of MB in a test process that has served a conformance run under the sanitizers.
-rlw_add_gtest(NAME rlw_tool_process_tests TARGET rlw_tool_tests COST 25 FILTER HostileProcess.*)
+rlw_add_gtest(NAME rlw_tool_process_tests TARGET rlw_tool_tests COST 15 FILTER HostileProcess.*)
