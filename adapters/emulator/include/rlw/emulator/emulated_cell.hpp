@@ -11,6 +11,10 @@
 // (ActualRobotModel) turns the link angles the arm really has into the poses of its tools in the
 // scene: T_B_T^a = DGM^a(q_l) · T_N_T. The cell is the IClock of its parts.
 //
+// A cell may also be one half of a cell split over two processes (sendWorldThrough: the robot's
+// half; followWorldFrom: the sensor PC's half, stepped by the robot's half's world; docs/emulator.md,
+// "A cell in two processes").
+//
 // The test hooks (emergency stop, door, weld record, actual tool poses, the truth of every sensor
 // image) are on the cell, not on the interfaces: they stand for the world around the controller.
 // Every call, hooks included, first catches the simulation up to the wall clock (a no-op at
