@@ -110,6 +110,9 @@ constexpr OptionRule kRules[] = {
     {OptionRule::Kind::kAtMostOne, "sensor-only", "robot-port"},
     {OptionRule::Kind::kAtMostOne, "sensor-only", "trigger-udp"},
     {OptionRule::Kind::kAtMostOne, "sensor-only", "record-dir"},
+    // The world link is plain TCP (the emulation's, with the token): a split cell offers no TLS.
+    {OptionRule::Kind::kAtMostOne, "sensor-only", "tls-cert"},
+    {OptionRule::Kind::kAtMostOne, "robot-only", "tls-cert"},
 };
 
 // The robot's half keeps its world connection alive while its host is idle: a heartbeat three

@@ -252,6 +252,9 @@ TEST(Serve, WrongCommandLinesAreUsageErrors) {
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--sensor-only", "--robot-port", "0"}).code, 2);
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--world-port", "0"}).code, 2);
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--trigger-port", "0"}).code, 2);
+  EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--sensor-only", "--tls-cert", "/etc/hostname", "--tls-key",
+                    "/etc/hostname"}).code,
+            2);
   EXPECT_EQ(runRlw({"serve", "--cell", "emulator", "--sensor-only", "--sensor-port", "4100", "--world-port", "4100"}).code,
             2);
   const Outcome heartbeat = runRlw({"serve", "--cell", "emulator", "--heartbeat-ms", "1"});
