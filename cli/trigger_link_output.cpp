@@ -5,17 +5,17 @@
 #include <cmath>
 #include <string_view>
 
+#include "sync_cell.hpp"
+
 namespace rlw::cli {
 namespace {
-
-double ms(Nanoseconds ns) { return static_cast<double>(ns) / 1e6; }
 
 void writeSpread(JsonWriter& w, std::string_view name, const TriggerRouteCounters::Spread& s) {
   w.key(name).beginObject();
   w.key("mean_ms").value(s.mean_ns / 1e6);
   w.key("sd_ms").value(s.sd_ns / 1e6);
-  w.key("min_ms").value(ms(s.min_ns));
-  w.key("max_ms").value(ms(s.max_ns));
+  w.key("min_ms").value(outputMs(s.min_ns));
+  w.key("max_ms").value(outputMs(s.max_ns));
   w.endObject();
 }
 
@@ -28,7 +28,7 @@ void writeRealisedDelay(JsonWriter& w, std::span<const AcquisitionTruth> images)
   double hi = 0.0;
   std::size_t n = 0;
   for (const AcquisitionTruth& a : images) {
-    const double d = ms(a.t_acquisition_ns - a.t_trigger_ns);
+    const double d = outputMs(a.t_acquisition_ns - a.t_trigger_ns);
     lo = n == 0 ? d : std::min(lo, d);
     hi = n == 0 ? d : std::max(hi, d);
     sum += d;
