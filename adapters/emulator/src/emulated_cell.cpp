@@ -219,9 +219,12 @@ bool EmulatedCell::routeTimed() const noexcept {
 }
 
 Nanoseconds EmulatedCell::routeWallNs() noexcept {
-  if (!follower_) return clock_.scaledWallNs();
+  return follower_ ? followScaledNs(clock_.wallNowNs()) : clock_.scaledWallNs();
+}
+
+Nanoseconds EmulatedCell::followScaledNs(Nanoseconds steady_ns) const noexcept {
   return static_cast<Nanoseconds>(
-      std::llround(static_cast<double>(clock_.wallNowNs() - follow_wall_start_ns_) * follow_scale_));
+      std::llround(static_cast<double>(steady_ns - follow_wall_start_ns_) * follow_scale_));
 }
 
 TriggerRouteCounters EmulatedCell::triggerRouteCounters() {
@@ -304,10 +307,7 @@ void EmulatedCell::receiveRouted(std::size_t sent, Nanoseconds t_end_ns, Nanosec
     }
     // The sensor PC's half times a trigger by its datagram's arrival where the socket knows it (it
     // reads a cycle's datagrams only once the cycle's world step has come).
-    const Nanoseconds at_ns = !timed ? 0
-                              : arrival ? static_cast<Nanoseconds>(std::llround(
-                                              static_cast<double>(*arrival - follow_wall_start_ns_) * follow_scale_))
-                                        : routeWallNs();
+    const Nanoseconds at_ns = !timed ? 0 : arrival ? followScaledNs(*arrival) : routeWallNs();
     routed_.push_back(*trigger);
     routed_at_ns_.push_back(at_ns);
     ++route_counters_.received;

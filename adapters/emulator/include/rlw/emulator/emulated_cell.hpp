@@ -166,6 +166,8 @@ class EmulatedCell final : public IClock {
                      std::chrono::steady_clock::time_point deadline) noexcept;
   /// The scaled wall clock of the route's readings: the cell's, or the robot's half's when following.
   Nanoseconds routeWallNs() noexcept;
+  /// A steady-clock time on the robot's half's scaled wall clock (the sensor PC's half).
+  Nanoseconds followScaledNs(Nanoseconds steady_ns) const noexcept;
   bool routeTimed() const noexcept;
   /// The robot's half: sends the cycles stepped since the last world step.
   void flushWorld();
